@@ -1,0 +1,5 @@
+# Applications are thin mains over the libraries; installed to platforms/bin.
+function(sphfoam_application name)
+  add_executable(${name} ${ARGN})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${SPHFOAM_BIN_DIR})
+endfunction()

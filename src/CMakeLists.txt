@@ -1,0 +1,3 @@
+# One CMake library per folder of src/.
+add_subdirectory(core)
+add_subdirectory(io)

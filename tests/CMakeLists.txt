@@ -1,0 +1,23 @@
+# One GoogleTest executable per tested library: tests/<lib>/*.C.
+# Labels: the folder name; tests needing a GPU are labelled gpu, OpenFOAM client
+# tests openfoam, long physics validations validation.
+include(GoogleTest)
+set(SPHFOAM_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+function(sphfoam_test_dir dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.C)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${dir} ${sources})
+  target_link_libraries(test_${dir} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_${dir} PRIVATE
+    SPHFOAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    SPHFOAM_TEST_DATA="${SPHFOAM_TEST_DATA}"
+    SPHFOAM_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+    SPHFOAM_BIN_DIR="${SPHFOAM_BIN_DIR}")
+  gtest_discover_tests(test_${dir} PROPERTIES LABELS ${dir} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+sphfoam_test_dir(core sphFoamCore)
+sphfoam_test_dir(io sphFoamIO)
