@@ -1,0 +1,189 @@
+#include "Time.H"
+
+#include "log/Banner.H"
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+namespace sphFoam
+{
+Time::Time(const std::filesystem::path& caseDir)
+    : caseDir_(caseDir), dictPath_(caseDir / "system" / "controlDict")
+{
+    std::error_code ec;
+    if (!std::filesystem::exists(dictPath_, ec))
+        throw FatalError("cannot find " + dictPath_.string() + ": is '" + caseDir.string() + "' a case directory?");
+    read();
+
+    const auto times = listTimeDirectories(caseDir_);
+    switch (startFrom_)
+    {
+        case StartFrom::startTime:
+            value_ = startTime_;
+            break;
+        case StartFrom::firstTime:
+            value_ = times.empty() ? startTime_ : times.front().value;
+            break;
+        case StartFrom::latestTime:
+            value_ = times.empty() ? startTime_ : times.back().value;
+            break;
+    }
+    startTimeName_ = timeName(value_);
+    for (const auto& t : times)
+        if (std::abs(t.value - value_) <= 1e-12 * std::max(1.0, std::abs(value_))) startTimeName_ = t.name;
+    startTime_ = value_;
+    deltaT0_ = deltaT_;
+    // Writes counted from zero, so that restarts keep the same write times.
+    if (writeInterval_ > 0) writeCount_ = long(std::floor(value_ / writeInterval_ + 1e-9));
+    lastWrittenName_ = startTimeName_;
+}
+
+void Time::read()
+{
+    controlDict_ = Dictionary::read(dictPath_);
+    dictStamp_ = std::filesystem::last_write_time(dictPath_);
+    const Dictionary& d = controlDict_;
+    auto positive = [](double v) { return v > 0; };
+
+    const std::string sf = d.getWordOrDefault("startFrom", {"firstTime", "startTime", "latestTime"}, "latestTime");
+    startFrom_ = sf == "firstTime" ? StartFrom::firstTime : sf == "startTime" ? StartFrom::startTime : StartFrom::latestTime;
+    startTime_ = startFrom_ == StartFrom::startTime ? d.get<double>("startTime") : d.getOrDefault<double>("startTime", 0.0);
+
+    const std::string sa = d.getWordOrDefault("stopAt", {"endTime", "writeNow", "noWriteNow", "nextWrite"}, "endTime");
+    stopAt_ = sa == "endTime" ? StopAt::endTime : sa == "writeNow" ? StopAt::writeNow
+            : sa == "noWriteNow" ? StopAt::noWriteNow : StopAt::nextWrite;
+    endTime_ = d.get<double>("endTime");
+    deltaT_ = d.getCheck<double>("deltaT", positive, "a positive scalar (s)");
+
+    const std::string wc = d.getWord("writeControl", {"timeStep", "runTime", "adjustableRunTime", "clockTime", "cpuTime"});
+    writeControl_ = wc == "timeStep" ? WriteControl::timeStep : wc == "runTime" ? WriteControl::runTime
+                  : wc == "adjustableRunTime" ? WriteControl::adjustableRunTime
+                  : wc == "clockTime" ? WriteControl::clockTime : WriteControl::cpuTime;
+    writeInterval_ = d.getCheck<double>("writeInterval", positive, "a positive scalar");
+    if (writeControl_ == WriteControl::timeStep && std::abs(writeInterval_ - std::round(writeInterval_)) > 1e-12)
+        d.fatalExpects("writeInterval", "a whole number of time steps with writeControl timeStep");
+
+    purgeWrite_ = d.found("purgeWrite")
+        ? d.getCheck<int>("purgeWrite", [](int v) { return v >= 0; }, "a non-negative integer") : 0;
+    binary_ = d.getWordOrDefault("writeFormat", {"ascii", "binary"}, "ascii") == "binary";
+    writePrecision_ = d.found("writePrecision")
+        ? d.getCheck<int>("writePrecision", [](int v) { return v > 0 && v <= 17; }, "an integer in 1..17") : 6;
+    const std::string tf = d.getWordOrDefault("timeFormat", {"general", "fixed", "scientific"}, "general");
+    timeFormat_ = tf == "fixed" ? TimeFormat::fixed : tf == "scientific" ? TimeFormat::scientific : TimeFormat::general;
+    timePrecision_ = d.found("timePrecision")
+        ? d.getCheck<int>("timePrecision", [](int v) { return v > 0 && v <= 17; }, "an integer in 1..17") : 6;
+    adjustTimeStep_ = d.getOrDefault<bool>("adjustTimeStep", false);
+    maxDeltaT_ = d.found("maxDeltaT") ? d.getCheck<double>("maxDeltaT", positive, "a positive scalar (s)") : 1e300;
+    runTimeModifiable_ = d.getOrDefault<bool>("runTimeModifiable", true);
+}
+
+bool Time::running() const
+{
+    if (stop_) return false;
+    return value_ < endTime_ - 1e-9 * std::max(deltaT_, 1e-300);
+}
+
+double Time::nextWriteTime() const
+{
+    return double(writeCount_ + 1) * writeInterval_;
+}
+
+void Time::setDeltaT(double dt)
+{
+    dt = std::min(dt, maxDeltaT_);
+    // Land on endTime and, with adjustableRunTime, on write times, without a
+    // sliver step: stretch or split the remaining interval evenly.
+    auto land = [&](double target) {
+        const double remaining = target - value_;
+        if (remaining <= 0) return;
+        const double nSteps = std::ceil(remaining / dt * (1 - 1e-9));
+        if (nSteps <= 2) dt = remaining / std::max(nSteps, 1.0);
+    };
+    if (writeControl_ == WriteControl::adjustableRunTime) land(nextWriteTime());
+    land(endTime_);
+    deltaT0_ = deltaT_;
+    deltaT_ = dt;
+}
+
+Time& Time::operator++()
+{
+    deltaT0_ = deltaT_;
+    value_ += deltaT_;
+    ++index_;
+    if (std::abs(value_ - endTime_) < 1e-9 * deltaT_) value_ = endTime_;
+
+    switch (writeControl_)
+    {
+        case WriteControl::timeStep:
+            writeTime_ = (index_ % long(std::llround(writeInterval_))) == 0;
+            break;
+        case WriteControl::runTime:
+        case WriteControl::adjustableRunTime:
+        {
+            const long count = long(std::floor(value_ / writeInterval_ + 1e-6 * deltaT_ / writeInterval_ + 1e-9));
+            writeTime_ = count > writeCount_;
+            if (writeTime_) writeCount_ = count;
+            break;
+        }
+        case WriteControl::clockTime:
+        case WriteControl::cpuTime:
+        {
+            const double now = writeControl_ == WriteControl::clockTime ? elapsedClockTime() : elapsedCpuTime();
+            writeTime_ = now - lastWriteClock_ >= writeInterval_;
+            if (writeTime_) lastWriteClock_ = now;
+            break;
+        }
+    }
+    switch (stopAt_)
+    {
+        case StopAt::endTime: break;
+        case StopAt::writeNow: stop_ = writeTime_ = true; break;
+        case StopAt::noWriteNow: stop_ = true; writeTime_ = false; break;
+        case StopAt::nextWrite: stop_ = writeTime_; break;
+    }
+    if (!running() && stopAt_ == StopAt::endTime) writeTime_ = true;   // always write the end time
+
+    // Two different times must not share a folder name: raise the precision as OpenFOAM does.
+    if (writeTime_)
+    {
+        while (timeName() == lastWrittenName_ && timePrecision_ < 17)
+        {
+            ++timePrecision_;
+            std::cout << "Increased timePrecision to " << timePrecision_ << " to distinguish time folders" << std::endl;
+        }
+    }
+    return *this;
+}
+
+std::deque<std::string> Time::recordWrite(const std::string& name)
+{
+    lastWrittenName_ = name;
+    written_.push_back(name);
+    std::deque<std::string> purge;
+    if (purgeWrite_ > 0)
+        while (int(written_.size()) > purgeWrite_) { purge.push_back(written_.front()); written_.pop_front(); }
+    return purge;
+}
+
+bool Time::readIfModified()
+{
+    if (!runTimeModifiable_) return false;
+    std::error_code ec;
+    const auto stamp = std::filesystem::last_write_time(dictPath_, ec);
+    if (ec || stamp == dictStamp_) return false;
+    const double oldEnd = endTime_;
+    read();
+    std::cout << "Re-read " << dictPath_.string() << (oldEnd != endTime_ ? " (endTime changed)" : "") << std::endl;
+    return true;
+}
+
+std::string Time::describe() const
+{
+    std::ostringstream os;
+    os << "startTime " << startTimeName_ << ", endTime " << timeName(endTime_) << ", deltaT " << deltaT_
+       << (adjustTimeStep_ ? " (adjustable)" : " (fixed)") << ", write every " << writeInterval_
+       << (writeControl_ == WriteControl::timeStep ? " steps" : " s") << (binary_ ? ", binary" : ", ascii");
+    return os.str();
+}
+} // namespace sphFoam

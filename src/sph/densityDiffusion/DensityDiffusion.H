@@ -1,0 +1,60 @@
+// Density diffusion terms added to the continuity equation (1). Each is a small
+// struct with `enabled` (a disabled term compiles out of the pair loop) and
+//   rate(rhoA, rhoB, mB, r, r2, F, g)  -> contribution to d rho_A / dt
+// where grad_A W_AB = F r_AB.
+//
+//   none                : no diffusion (the paper's scheme).
+//   molteniColagrossi   : Molteni & Colagrossi (2009) delta-SPH,
+//       d rho_A/dt += 2 delta h cs sum_B (rho_A - rho_B) (r_AB . grad_A W_AB)/(r_AB^2 + eta^2) m_B/rho_B
+//       which smooths density noise but, under gravity, also the hydrostatic
+//       gradient (a known drift near the bed).
+//   fourtakas           : Fourtakas et al. (2019): the same, on the dynamic part of
+//       the density only, rho_AB - rho^H_AB, with the hydrostatic difference
+//       linearised (compressibility < 1 %): rho^H_A - rho^H_B = rho0 (g . r_AB) / cs^2.
+#pragma once
+
+#include "primitives/Vec3.H"
+
+namespace sphFoam
+{
+struct NoDensityDiffusion
+{
+    static constexpr bool enabled = false;
+    static constexpr const char* name = "none";
+    SPH_HD real rate(real, real, real, const rvec&, real, real) const { return 0; }
+};
+
+struct DensityDiffusionMolteniColagrossi2009
+{
+    static constexpr bool enabled = true;
+    static constexpr const char* name = "molteniColagrossi";
+    real coeff, eta2;   //!< coeff = 2 delta h cs
+
+    DensityDiffusionMolteniColagrossi2009(double delta, double h, double cs)
+        : coeff(real(2 * delta * h * cs)), eta2(real(0.01 * h * h)) {}
+
+    SPH_HD real rate(real rhoA, real rhoB, real mB, const rvec& r, real r2, real F) const
+    {
+        return coeff * (rhoA - rhoB) * (F * r2) / (r2 + eta2) * mB / rhoB;
+    }
+};
+
+struct DensityDiffusionFourtakas2019
+{
+    static constexpr bool enabled = true;
+    static constexpr const char* name = "fourtakas";
+    real coeff, eta2;
+    rvec gScaled;   //!< rho0 g / cs^2
+
+    DensityDiffusionFourtakas2019(double delta, double h, double cs, double rho0, const dvec& g)
+        : coeff(real(2 * delta * h * cs)), eta2(real(0.01 * h * h)),
+          gScaled(real(rho0 * g.x / (cs * cs)), real(rho0 * g.y / (cs * cs)), real(rho0 * g.z / (cs * cs)))
+    {}
+
+    SPH_HD real rate(real rhoA, real rhoB, real mB, const rvec& r, real r2, real F) const
+    {
+        const real dynamic = (rhoA - rhoB) - dot(gScaled, r);
+        return coeff * dynamic * (F * r2) / (r2 + eta2) * mB / rhoB;
+    }
+};
+} // namespace sphFoam
