@@ -1,0 +1,223 @@
+// The OpenMP back end: loops over fluid particles (gather, one particle per
+// iteration, no atomics) and their candidate neighbours from the cell lists,
+// calling the SPH_HD pair evaluators of src/sph. Template over the scene's
+// options; the factory (CpuBackendFactory.C) picks one instantiation.
+#pragma once
+
+#include "solver/Backend.H"
+#include "solver/SceneParameters.H"
+
+#include "CellList.H"
+#include "ParticleSet.H"
+
+#include "sph/boundary/LennardJonesMonaghan1994.H"
+#include "sph/eos/Tait.H"
+#include "sph/friction/Friction.H"
+#include "sph/integrators/ParticleUpdates.H"
+#include "sph/pair/FluidPair.H"
+#include "sph/viscosity/MonaghanArtificial.H"
+
+#include <omp.h>
+#include <string>
+#include <vector>
+
+namespace sphFoam
+{
+template<int Dim, class Kernel, class Diffusion, class Friction>
+class CpuBackend final : public Backend
+{
+public:
+    using Pair = FluidPair<Kernel, MonaghanArtificialViscosity, Diffusion>;
+
+    CpuBackend(const SceneParameters& scene, const Pair& pair, ParticleSet fluid, const ParticleSet& boundary)
+        : scene_(scene), pair_(pair), eos_(scene.rho0, scene.cs, scene.gamma), fluid_(std::move(fluid)),
+          g_(real(scene.g.x), real(scene.g.y), real(scene.g.z))
+    {
+        grid_ = CellGrid(scene.lower, scene.upper, scene.interactionRadius(), scene.dimension, scene.periodic);
+        grid_.wrap(fluid_.x);
+        for (const auto& p : scene.patches)
+        {
+            lj_.emplace_back(p.d0, p.r0, p.p1, p.p2);
+            ljRange2_ = std::max(ljRange2_, real(p.r0 * p.r0));
+        }
+        boundaryX_ = boundary.x;
+        boundaryPatch_ = boundary.patch;
+        boundaryCells_.build(boundaryX_, grid_);   // static: indexed once
+        const std::size_t n = fluid_.size();
+        x0_.resize(n); v0_.resize(n); rho0_.resize(n);
+        acc_.resize(n); drho_.resize(n); points_.resize(n);
+        reorder();
+    }
+
+    std::string name() const override
+    {
+        return std::string("cpu<") + std::to_string(Dim) + "D," + Kernel::name + ",artificial," + Diffusion::name
+             + "," + Friction::name + ">";
+    }
+
+    StepLimits evaluate() override
+    {
+        const int n = int(fluid_.size());
+        fluidCells_.build(fluid_.x, grid_);
+
+        #pragma omp parallel for schedule(static)
+        for (int i = 0; i < n; ++i)
+        {
+            const real rho = fluid_.rho[i];
+            const real p = eos_.pressure(rho);
+            fluid_.p[i] = p;
+            points_[i] = FluidPoint{fluid_.U[i], rho, p / (rho * rho), eos_.soundSpeed(rho), fluid_.mass[i]};
+        }
+
+        StepLimits limits;
+        const real support2 = pair_.kernel.support2();
+        const int* sorted = fluidCells_.sorted().data();
+        const int* bsorted = boundaryCells_.sorted().data();
+
+        #pragma omp parallel
+        {
+            StepLimits local;
+            #pragma omp for schedule(static) nowait
+            for (int i = 0; i < n; ++i)
+            {
+                const dvec xi = fluid_.x[i];
+                const FluidPoint A = points_[i];
+                FluidRates rates;
+                fluidCells_.forEachNeighbourRange(xi, [&](int begin, int end, const dvec& shift)
+                {
+                    const dvec xs = xi - shift;
+                    for (int k = begin; k < end; ++k)
+                    {
+                        const int j = sorted[k];
+                        const rvec r(xs - fluid_.x[j]);
+                        const real r2 = magSqr(r);
+                        if (r2 < support2 && j != i) pair_(A, points_[j], r, r2, rates);
+                    }
+                });
+
+                rvec acc = rates.acc + g_;
+                boundaryCells_.forEachNeighbourRange(xi, [&](int begin, int end, const dvec& shift)
+                {
+                    const dvec xs = xi - shift;
+                    for (int k = begin; k < end; ++k)
+                    {
+                        const int j = bsorted[k];
+                        const rvec r(xs - boundaryX_[j]);
+                        const real r2 = magSqr(r);
+                        if (r2 < ljRange2_) acc += lj_[boundaryPatch_[j]].factor(r2) * r;
+                    }
+                });
+
+                acc_[i] = acc;
+                drho_[i] = rates.drho;
+                local.maxAcc = std::max(local.maxAcc, double(magSqr(acc)));
+                local.maxMu = std::max(local.maxMu, double(rates.muMax));
+                local.maxSpeed = std::max(local.maxSpeed, double(magSqr(A.v)));
+                local.pairs += rates.pairs;
+            }
+            #pragma omp critical
+            limits.combine(local);
+        }
+        limits.maxAcc = std::sqrt(limits.maxAcc);
+        limits.maxSpeed = std::sqrt(limits.maxSpeed);
+        return limits;
+    }
+
+    void saveState() override
+    {
+        const int n = int(fluid_.size());
+        #pragma omp parallel for schedule(static)
+        for (int i = 0; i < n; ++i) { x0_[i] = fluid_.x[i]; v0_[i] = fluid_.U[i]; rho0_[i] = fluid_.rho[i]; }
+    }
+
+    void rk3Stage(double c0, double c1, double dt) override
+    {
+        forEachFluid([&](int i) {
+            sphFoam::rk3Stage(fluid_.x[i], fluid_.U[i], fluid_.rho[i], x0_[i], v0_[i], rho0_[i], acc_[i], drho_[i], c0, c1, dt);
+        });
+    }
+
+    void symplecticPredict(double dt) override
+    {
+        forEachFluid([&](int i) {
+            sphFoam::symplecticPredict(fluid_.x[i], fluid_.U[i], fluid_.rho[i], x0_[i], v0_[i], rho0_[i], acc_[i], drho_[i], dt);
+        });
+    }
+
+    void symplecticCorrect(double dt) override
+    {
+        forEachFluid([&](int i) {
+            sphFoam::symplecticCorrect(fluid_.x[i], fluid_.U[i], fluid_.rho[i], x0_[i], v0_[i], rho0_[i], acc_[i], drho_[i], dt);
+        });
+    }
+
+    void verletStep(double dt, bool euler) override
+    {
+        forEachFluid([&](int i) {
+            sphFoam::verletStep(fluid_.x[i], fluid_.U[i], fluid_.rho[i], x0_[i], v0_[i], rho0_[i], acc_[i], drho_[i], dt, euler);
+        });
+    }
+
+    void reorder() override
+    {
+        fluidCells_.build(fluid_.x, grid_);
+        const std::vector<int>& order = fluidCells_.order();
+        fluid_.applyPermutation(order);
+        permute(x0_, order);
+        permute(v0_, order);
+        permute(rho0_, order);
+        fluidCells_.afterApplyPermutation();
+    }
+
+    void download(ParticleSet& out) override
+    {
+        const int n = int(fluid_.size());
+        #pragma omp parallel for schedule(static)
+        for (int i = 0; i < n; ++i) fluid_.p[i] = eos_.pressure(fluid_.rho[i]);
+        out = fluid_;
+    }
+
+    std::size_t countOutside() const override { return grid_.countOutside(fluid_.x); }
+
+private:
+    //- Apply an update rule to every fluid particle, then wrap periodic positions.
+    template<class F>
+    void forEachFluid(F&& f)
+    {
+        const int n = int(fluid_.size());
+        #pragma omp parallel for schedule(static)
+        for (int i = 0; i < n; ++i)
+        {
+            f(i);
+            grid_.wrap(fluid_.x[i]);
+        }
+    }
+
+    template<class T>
+    static void permute(std::vector<T>& a, const std::vector<int>& order)
+    {
+        std::vector<T> b(a.size());
+        for (std::size_t k = 0; k < order.size(); ++k) b[k] = a[order[k]];
+        a.swap(b);
+    }
+
+    SceneParameters scene_;
+    Pair pair_;
+    TaitEquationOfState eos_;
+    ParticleSet fluid_;
+    rvec g_;
+    CellGrid grid_;
+    CellList fluidCells_, boundaryCells_;
+    std::vector<dvec> boundaryX_;
+    std::vector<int> boundaryPatch_;
+    std::vector<LennardJonesMonaghan1994> lj_;
+    real ljRange2_ = 0;
+
+    std::vector<dvec> x0_;
+    std::vector<rvec> v0_;
+    std::vector<real> rho0_;
+    std::vector<rvec> acc_;
+    std::vector<real> drho_;
+    std::vector<FluidPoint> points_;
+};
+} // namespace sphFoam

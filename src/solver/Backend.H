@@ -1,0 +1,39 @@
+// What an integrator asks of a back end: evaluate the rates at the current
+// state, and apply one of the per-particle update rules (sph/integrators) to
+// every fluid particle. The CPU (OpenMP) and CUDA back ends implement it over
+// the same SPH_HD terms; they differ only in how they loop.
+#pragma once
+
+#include "sph/timeStep/TimeStepLimits.H"
+
+#include <string>
+
+namespace sphFoam
+{
+class ParticleSet;
+
+class Backend
+{
+public:
+    virtual ~Backend() = default;
+
+    //- e.g. "cpu<2D,gaussian,artificial,none,noFriction>"
+    virtual std::string name() const = 0;
+
+    //- Rates (a, drho) at the current state and the step limits.
+    virtual StepLimits evaluate() = 0;
+    //- y0 <- y.
+    virtual void saveState() = 0;
+    virtual void rk3Stage(double c0, double c1, double dt) = 0;
+    virtual void symplecticPredict(double dt) = 0;
+    virtual void symplecticCorrect(double dt) = 0;
+    virtual void verletStep(double dt, bool euler) = 0;
+
+    //- Re-sort the fluid particles by cell (memory locality). Between steps only.
+    virtual void reorder() = 0;
+    //- Copy the fluid state (x, U, rho, p, and the rest) back into a ParticleSet.
+    virtual void download(ParticleSet& fluid) = 0;
+    //- Fluid particles outside the domain (non-periodic axes).
+    virtual std::size_t countOutside() const = 0;
+};
+} // namespace sphFoam

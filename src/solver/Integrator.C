@@ -1,0 +1,49 @@
+#include "Integrator.H"
+
+#include "error/error.H"
+
+namespace sphFoam
+{
+std::unique_ptr<Integrator> Integrator::New(const std::string& name, int verletEulerInterval)
+{
+    if (name == "tvdRK3") return std::make_unique<TvdRK3Integrator>();
+    if (name == "symplectic") return std::make_unique<SymplecticIntegrator>();
+    if (name == "verlet") return std::make_unique<VerletIntegrator>(verletEulerInterval);
+    throw FatalError("unknown integrator '" + name + "': valid are tvdRK3, symplectic, verlet");
+}
+
+StepLimits TvdRK3Integrator::advance(Backend& b, const ChooseDt& chooseDt)
+{
+    b.saveState();
+    StepLimits limits = b.evaluate();
+    const double dt = chooseDt(limits);
+    b.rk3Stage(0.0, 1.0, dt);
+    limits.pairs += b.evaluate().pairs;
+    b.rk3Stage(0.75, 0.25, dt);
+    limits.pairs += b.evaluate().pairs;
+    b.rk3Stage(1.0 / 3.0, 2.0 / 3.0, dt);
+    return limits;
+}
+
+StepLimits SymplecticIntegrator::advance(Backend& b, const ChooseDt& chooseDt)
+{
+    b.saveState();
+    StepLimits limits = b.evaluate();
+    const double dt = chooseDt(limits);
+    b.symplecticPredict(dt);
+    limits.pairs += b.evaluate().pairs;
+    b.symplecticCorrect(dt);
+    return limits;
+}
+
+StepLimits VerletIntegrator::advance(Backend& b, const ChooseDt& chooseDt)
+{
+    StepLimits limits = b.evaluate();
+    const double dt = chooseDt(limits);
+    // The first step has no previous state: an Euler step starts the sequence.
+    const bool euler = steps_ == 0 || (steps_ % eulerInterval_) == 0;
+    b.verletStep(dt, euler);
+    ++steps_;
+    return limits;
+}
+} // namespace sphFoam

@@ -1,0 +1,65 @@
+// Time integrators (physics.md §1): which update rule runs when, and how many
+// force evaluations a step costs. Backend-agnostic: the same drivers run the
+// CPU and CUDA back ends, and a test's ODE back end (third-order check).
+//   tvdRK3      Shu-Osher, 3 evaluations a step (the paper's)
+//   symplectic  predictor-corrector, 2 evaluations a step
+//   verlet      1 evaluation a step, an Euler step every verletEulerInterval
+#pragma once
+
+#include "Backend.H"
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace sphFoam
+{
+struct SceneParameters;
+
+class Integrator
+{
+public:
+    //- Given the limits at the start of a step, returns the step's dt.
+    using ChooseDt = std::function<double(const StepLimits&)>;
+
+    virtual ~Integrator() = default;
+    virtual const char* name() const = 0;
+    virtual int evaluationsPerStep() const = 0;
+
+    //- One step; returns the limits evaluated at its start (with the pairs of
+    //  all its evaluations summed).
+    virtual StepLimits advance(Backend& backend, const ChooseDt& chooseDt) = 0;
+
+    //- By name: tvdRK3, symplectic, verlet (an unknown name lists the valid ones).
+    static std::unique_ptr<Integrator> New(const std::string& name, int verletEulerInterval = 40);
+};
+
+class TvdRK3Integrator final : public Integrator
+{
+public:
+    const char* name() const override { return "tvdRK3"; }
+    int evaluationsPerStep() const override { return 3; }
+    StepLimits advance(Backend& b, const ChooseDt& chooseDt) override;
+};
+
+class SymplecticIntegrator final : public Integrator
+{
+public:
+    const char* name() const override { return "symplectic"; }
+    int evaluationsPerStep() const override { return 2; }
+    StepLimits advance(Backend& b, const ChooseDt& chooseDt) override;
+};
+
+class VerletIntegrator final : public Integrator
+{
+public:
+    explicit VerletIntegrator(int eulerInterval) : eulerInterval_(eulerInterval) {}
+    const char* name() const override { return "verlet"; }
+    int evaluationsPerStep() const override { return 1; }
+    StepLimits advance(Backend& b, const ChooseDt& chooseDt) override;
+
+private:
+    int eulerInterval_;
+    long steps_ = 0;
+};
+} // namespace sphFoam

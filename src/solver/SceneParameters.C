@@ -1,0 +1,151 @@
+#include "SceneParameters.H"
+
+#include "dictionary/Dictionary.H"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sphFoam
+{
+namespace
+{
+const auto positive = [](double v) { return v > 0; };
+const auto nonNegative = [](double v) { return v >= 0; };
+
+Dictionary readRequired(const std::filesystem::path& file)
+{
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec)) throw FatalError("cannot find " + file.string());
+    return Dictionary::read(file);
+}
+}
+
+const std::vector<std::string>& SceneParameters::kernels()
+{
+    static const std::vector<std::string> k{"gaussian", "wendlandC2", "cubicSpline"};
+    return k;
+}
+
+const std::vector<std::string>& SceneParameters::integrators()
+{
+    static const std::vector<std::string> k{"tvdRK3", "symplectic", "verlet"};
+    return k;
+}
+
+const std::vector<std::string>& SceneParameters::densityDiffusions()
+{
+    static const std::vector<std::string> k{"none", "molteniColagrossi", "fourtakas"};
+    return k;
+}
+
+double SceneParameters::supportInH() const
+{
+    return kernel == "gaussian" ? 3.0 : 2.0;
+}
+
+double SceneParameters::interactionRadius() const
+{
+    double r = support();
+    for (const auto& p : patches) r = std::max(r, p.r0);
+    return r;
+}
+
+int SceneParameters::patchIndex(const std::string& name) const
+{
+    for (std::size_t i = 0; i < patches.size(); ++i)
+        if (patches[i].name == name) return int(i);
+    return -1;
+}
+
+dvec readGravity(const std::filesystem::path& caseDir)
+{
+    const Dictionary d = readRequired(caseDir / "constant" / "g");
+    return d.get<dvec>("value");
+}
+
+void SceneParameters::readTransport(const std::filesystem::path& caseDir)
+{
+    const Dictionary t = readRequired(caseDir / "constant" / "transportProperties");
+    rho0 = t.getCheck<double>("rho0", positive, "a positive density (kg/m^3)");
+    cs = t.getCheck<double>("cs", positive, "a positive speed of sound (m/s), about 10x the fastest flow");
+    gamma = t.found("gamma") ? t.getCheck<double>("gamma", [](double v) { return v >= 1; }, "a polytropic index >= 1") : 7.0;
+    g = readGravity(caseDir);
+}
+
+void SceneParameters::readSchemes(const Dictionary& s)
+{
+    kernel = s.getWordOrDefault("kernel", kernels(), "gaussian");
+    hdx = s.found("hdx") ? s.getCheck<double>("hdx", positive, "a positive ratio h/dx") : 1.0;
+    integrator = s.getWordOrDefault("integrator", integrators(), "tvdRK3");
+    CFL = s.found("CFL") ? s.getCheck<double>("CFL", [](double v) { return v > 0 && v <= 1; }, "a coefficient in (0, 1]") : 0.2;
+    if (s.found("verletEulerInterval"))
+        verletEulerInterval = s.getCheck<int>("verletEulerInterval", [](int v) { return v > 0; }, "a positive integer");
+    if (s.found("reorderInterval"))
+        reorderInterval = s.getCheck<int>("reorderInterval", [](int v) { return v > 0; }, "a positive integer");
+
+    if (const Dictionary* v = s.findDict("viscosity"))
+    {
+        viscosity = v->getWordOrDefault("type", {"artificial"}, "artificial");
+        alpha = v->getCheck<double>("alpha", nonNegative, "a non-negative coefficient");
+        beta = v->found("beta") ? v->getCheck<double>("beta", nonNegative, "a non-negative coefficient") : 0.0;
+    }
+    else if (s.found("viscosity"))
+        s.fatalExpects("viscosity", "a sub-dictionary { type artificial; alpha 0.01; beta 0; }");
+
+    if (const Dictionary* d = s.findDict("densityDiffusion"))
+    {
+        densityDiffusion = d->getWord("type", densityDiffusions());
+        if (densityDiffusion != "none") delta = d->getCheck<double>("delta", nonNegative, "a non-negative coefficient (about 0.1)");
+    }
+    else if (s.found("densityDiffusion"))
+        densityDiffusion = s.getWord("densityDiffusion", densityDiffusions());
+}
+
+void SceneParameters::readBoundaries(const Dictionary& b)
+{
+    patches.clear();
+    for (const Entry& e : b.entries())
+    {
+        if (e.keyword() == "FoamFile") continue;
+        if (!e.isDict()) b.fatalExpects(e.keyword(), "a patch sub-dictionary { type lennardJones; d0 10; ... }");
+        const Dictionary& p = e.dict();
+        BoundaryPatch patch;
+        patch.name = e.keyword();
+        patch.type = p.getWord("type", {"lennardJones"});
+        patch.d0 = p.getCheck<double>("d0", positive, "a positive strength (m^2/s^2), about g H");
+        patch.p1 = p.found("p1") ? p.getCheck<int>("p1", [](int v) { return v > 0; }, "a positive integer exponent") : 4;
+        patch.p2 = p.found("p2") ? p.getCheck<int>("p2", [](int v) { return v > 0; }, "a positive integer exponent") : 2;
+        if (patch.p1 <= patch.p2) p.fatalExpects("p1", "an exponent larger than p2 (repulsion)");
+        patch.r0 = p.found("r0") ? p.getCheck<double>("r0", positive, "a positive range (m)") : dx;
+        patches.push_back(patch);
+    }
+}
+
+void SceneParameters::readDomain(const Dictionary& d)
+{
+    dimension = d.getCheck<int>("dimension", [](int v) { return v == 2 || v == 3; }, "2 or 3");
+    dx = d.getCheck<double>("dx", positive, "a positive particle spacing (m)");
+    dxc = d.getCheck<double>("dxc", positive, "a positive boundary particle spacing (m)");
+    lower = d.get<dvec>("lower");
+    upper = d.get<dvec>("upper");
+    const auto axes = d.getOrDefault<std::vector<std::string>>("periodic", {});
+    periodic = {false, false, false};
+    for (const auto& a : axes)
+    {
+        if (a == "x") periodic[0] = true;
+        else if (a == "y") periodic[1] = true;
+        else if (a == "z") periodic[2] = true;
+        else d.fatalExpects("periodic", "a list of axes among x, y, z");
+    }
+}
+
+SceneParameters SceneParameters::read(const std::filesystem::path& caseDir)
+{
+    SceneParameters s;
+    s.readDomain(readRequired(caseDir / "constant" / "domain"));
+    s.readTransport(caseDir);
+    s.readSchemes(readRequired(caseDir / "system" / "sphSchemes"));
+    s.readBoundaries(readRequired(caseDir / "constant" / "boundaryProperties"));
+    return s;
+}
+} // namespace sphFoam

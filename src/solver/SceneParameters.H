@@ -1,0 +1,78 @@
+// Everything a run needs to know about its physics, read once from the case:
+//   system/sphSchemes             kernel, hdx, integrator, viscosity, densityDiffusion, CFL
+//   constant/transportProperties  rho0, cs, gamma
+//   constant/g                    gravity vector
+//   constant/boundaryProperties   per patch: type lennardJones (d0 p1 p2 r0)
+//   constant/domain               written by blockParticles: dimension, dx, dxc, box, periodic
+// Plain host data; the back ends turn it into the SPH_HD term structs.
+#pragma once
+
+#include "primitives/Vec3.H"
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sphFoam
+{
+class Dictionary;
+
+struct BoundaryPatch
+{
+    std::string name;
+    std::string type = "lennardJones";
+    double d0 = 10, r0 = 0;
+    int p1 = 4, p2 = 2;
+};
+
+struct SceneParameters
+{
+    // constant/domain
+    int dimension = 2;
+    double dx = 0, dxc = 0;
+    dvec lower, upper;
+    std::array<bool, 3> periodic{false, false, false};
+
+    // system/sphSchemes
+    std::string kernel = "gaussian";
+    double hdx = 1.0;
+    std::string integrator = "tvdRK3";
+    std::string viscosity = "artificial";
+    double alpha = 0.01, beta = 0;
+    std::string densityDiffusion = "none";
+    double delta = 0.1;
+    double CFL = 0.2;
+    int verletEulerInterval = 40;
+    int reorderInterval = 20;   //!< steps between re-sorting particles by cell
+
+    // constant/transportProperties, constant/g
+    double rho0 = 1000, cs = 0, gamma = 7;
+    dvec g{0, 0, -9.81};
+
+    std::vector<BoundaryPatch> patches;
+
+    double h() const { return hdx * dx; }
+    //- Kernel support radius in units of h for the chosen kernel.
+    double supportInH() const;
+    double support() const { return supportInH() * h(); }
+    //- Interaction radius for the cell grid: max(support, largest r0).
+    double interactionRadius() const;
+    int patchIndex(const std::string& name) const;   //!< -1 when absent
+
+    static const std::vector<std::string>& kernels();
+    static const std::vector<std::string>& integrators();
+    static const std::vector<std::string>& densityDiffusions();
+
+    //- Read the case dictionaries listed above. Errors name file, line, keyword.
+    static SceneParameters read(const std::filesystem::path& caseDir);
+    //- Read only the physical constants (transportProperties, g) - for blockParticles.
+    void readTransport(const std::filesystem::path& caseDir);
+    void readSchemes(const Dictionary& sphSchemes);
+    void readBoundaries(const Dictionary& boundaryProperties);
+    void readDomain(const Dictionary& domain);
+};
+
+//- Read constant/g: OpenFOAM's uniformDimensionedVectorField (`value (0 0 -9.81);`).
+dvec readGravity(const std::filesystem::path& caseDir);
+} // namespace sphFoam

@@ -1,0 +1,71 @@
+// Per-particle update rules of the time integrators, written once for both back
+// ends. The state of a fluid particle is (x, v, rho); its rates (v, a, drho) come
+// from the force evaluation. The host-side drivers (solver/Integrator.H) decide
+// which rule runs when; the back ends run a rule over every fluid particle.
+#pragma once
+
+#include "primitives/Vec3.H"
+
+namespace sphFoam
+{
+//- Shu-Osher TVD-RK3 stage: y <- c0 y0 + c1 (y + dt F(y)).
+//  Stages (c0, c1): (0, 1), (3/4, 1/4), (1/3, 2/3).
+SPH_HD void rk3Stage(dvec& x, rvec& v, real& rho, const dvec& x0, const rvec& v0, real rho0,
+                     const rvec& a, real drho, double c0, double c1, double dt)
+{
+    const double c1dt = c1 * dt;
+    x.x = c0 * x0.x + c1 * x.x + c1dt * v.x;
+    x.y = c0 * x0.y + c1 * x.y + c1dt * v.y;
+    x.z = c0 * x0.z + c1 * x.z + c1dt * v.z;
+    const real rc0 = real(c0), rc1 = real(c1), rc1dt = real(c1dt);
+    v = rc0 * v0 + rc1 * v + rc1dt * a;
+    rho = rc0 * rho0 + rc1 * rho + rc1dt * drho;
+}
+
+//- Symplectic position-Verlet predictor (DualSPHysics' "symplectic"): half step from y0.
+SPH_HD void symplecticPredict(dvec& x, rvec& v, real& rho, const dvec& x0, const rvec& v0, real rho0,
+                              const rvec& a, real drho, double dt)
+{
+    const double h = 0.5 * dt;
+    x = x0 + dvec(v0) * h;
+    v = v0 + real(h) * a;
+    rho = rho0 + real(h) * drho;
+}
+
+//- Symplectic corrector from the half-step rates; density by the implicit
+//  midpoint form rho = rho0 (2 - eps)/(2 + eps), eps = -drho/rho dt.
+SPH_HD void symplecticCorrect(dvec& x, rvec& v, real& rho, const dvec& x0, const rvec& v0, real rho0,
+                              const rvec& a, real drho, double dt)
+{
+    const rvec vNew = v0 + real(dt) * a;
+    x = x0 + dvec(v0 + vNew) * (0.5 * dt);
+    const real eps = -drho / rho * real(dt);
+    rho = rho0 * (real(2) - eps) / (real(2) + eps);
+    v = vNew;
+}
+
+//- Verlet (Verlet 1967, as DualSPHysics): y0 holds the previous step's state.
+//  v^{n+1} = v^{n-1} + 2 dt a^n, x^{n+1} = x^n + dt v^n + dt^2/2 a^n, rho likewise;
+//  every few steps an Euler step (euler = true) decouples the two sequences.
+//  On return y0 holds the old y (the new "previous").
+SPH_HD void verletStep(dvec& x, rvec& v, real& rho, dvec& x0, rvec& v0, real& rho0,
+                       const rvec& a, real drho, double dt, bool euler)
+{
+    const rvec vOld = v;
+    const real rhoOld = rho;
+    x0 = x;
+    x = x + dvec(v) * dt + dvec(a) * (0.5 * dt * dt);
+    if (euler)
+    {
+        v = v + real(dt) * a;
+        rho = rho + real(dt) * drho;
+    }
+    else
+    {
+        v = v0 + real(2 * dt) * a;
+        rho = rho0 + real(2 * dt) * drho;
+    }
+    v0 = vOld;
+    rho0 = rhoOld;
+}
+} // namespace sphFoam
