@@ -1,3 +1,4 @@
 # One CMake library per folder of src/.
 add_subdirectory(core)
 add_subdirectory(io)
+add_subdirectory(particles)

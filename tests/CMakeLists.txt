@@ -21,3 +21,4 @@ endfunction()
 
 sphfoam_test_dir(core sphFoamCore)
 sphfoam_test_dir(io sphFoamIO)
+sphfoam_test_dir(particles sphFoamParticles)

@@ -1,0 +1,216 @@
+// CellList: particles of one set sorted by cell (counting sort, O(N + nCells)),
+// and the visit of the candidate neighbours of a point.
+//
+//   CellList cl;
+//   cl.build(fluid.x, grid);              // reusable: buffers keep their capacity
+//   #pragma omp parallel for
+//   for (int i = 0; i < n; ++i)
+//       cl.forEachNeighbour(fluid.x[i], [&](int j, const dvec& shift)
+//       {
+//           const dvec rij = fluid.x[i] - (fluid.x[j] + shift);   // pair vector
+//           const double r2 = magSqr(rij);
+//           if (r2 < support2 && j != i) { ... }
+//       });
+//
+// Cell order: the linear index of CellGrid, x fastest (cell = ix + nx*(iy + ny*iz)),
+// so a row of cells along x is one contiguous range of sorted(). Within a cell,
+// particles keep their index order (the sort is stable): after
+// ParticleSet::applyPermutation(cl.order()) the set is in cell order, and
+// afterApplyPermutation() brings the list up to date without a rebuild.
+//
+// The visit goes over the 3x3 (2-D) / 3x3x3 (3-D) cells around the point's cell,
+// each candidate exactly once, with no distance filter (the caller tests r^2
+// against the support). shift is the periodic image offset to ADD to x_j; it is
+// fixed per visited cell range, from the wrapped cell index. Along x, the cells of
+// a row are merged into one [begin, end) range unless a periodic wrap splits it.
+//
+// Neighbours in another set (fluid particle i against the static boundary set):
+// build a CellList over the boundary positions with the same grid, and query it
+// with the fluid position.
+//
+// All queries are const and thread-safe.
+#pragma once
+
+#include "CellGrid.H"
+
+#include <cstddef>
+#include <vector>
+
+namespace sphFoam
+{
+//- Visit the cell ranges holding the candidate neighbours of xi:
+//  visit(begin, end, shift) over positions [begin, end) of the sorted order, for
+//  cellStart of the grid (size nCells+1). Pure cell arithmetic, SPH_HD, so a
+//  device kernel can run it over device arrays.
+template<class Visit>
+SPH_HD void forEachNeighbourRange(const CellGrid& g, const int* cellStart, const dvec& xi, Visit&& visit)
+{
+    int c[3];
+    g.cellCoords(xi, c);
+
+    // Along x: one merged range, or two when a periodic wrap splits the row.
+    int xb[2], xe[2];
+    double xs[2];
+    int nxr = 1;
+    const int nx = g.n_[0];
+    xs[0] = 0;
+    xs[1] = 0;
+    if (!g.periodic_[0])
+    {
+        xb[0] = c[0] > 0 ? c[0] - 1 : 0;
+        xe[0] = c[0] < nx - 1 ? c[0] + 1 : nx - 1;
+    }
+    else if (c[0] > 0 && c[0] < nx - 1)
+    {
+        xb[0] = c[0] - 1;
+        xe[0] = c[0] + 1;
+    }
+    else if (c[0] == 0)
+    {
+        xb[0] = 0;
+        xe[0] = 1;
+        xb[1] = xe[1] = nx - 1;   // the last cell, seen from below the lower face
+        xs[1] = -g.L_[0];
+        nxr = 2;
+    }
+    else
+    {
+        xb[0] = nx - 2;
+        xe[0] = nx - 1;
+        xb[1] = xe[1] = 0;        // the first cell, seen from above the upper face
+        xs[1] = g.L_[0];
+        nxr = 2;
+    }
+
+    // Along y and z: up to three cells each, with their shifts.
+    int yc[3], zc[3];
+    double ys[3], zs[3];
+    int ny = 0, nz = 0;
+    for (int a = 1; a < 3; ++a)
+    {
+        int* cc = a == 1 ? yc : zc;
+        double* ss = a == 1 ? ys : zs;
+        int& m = a == 1 ? ny : nz;
+        const int na = g.n_[a];
+        if (na == 1)
+        {
+            cc[0] = 0;
+            ss[0] = 0;
+            m = 1;
+        }
+        else if (g.periodic_[a])
+        {
+            for (int d = -1; d <= 1; ++d)
+            {
+                int k = c[a] + d;
+                double s = 0;
+                if (k < 0) { k += na; s = -g.L_[a]; }
+                else if (k >= na) { k -= na; s = g.L_[a]; }
+                cc[m] = k;
+                ss[m] = s;
+                ++m;
+            }
+        }
+        else
+        {
+            const int k0 = c[a] > 0 ? c[a] - 1 : 0;
+            const int k1 = c[a] < na - 1 ? c[a] + 1 : na - 1;
+            for (int k = k0; k <= k1; ++k)
+            {
+                cc[m] = k;
+                ss[m] = 0;
+                ++m;
+            }
+        }
+    }
+
+    for (int iz = 0; iz < nz; ++iz)
+    {
+        for (int iy = 0; iy < ny; ++iy)
+        {
+            const int row = nx*(yc[iy] + g.n_[1]*zc[iz]);
+            for (int r = 0; r < nxr; ++r)
+            {
+                const int begin = cellStart[row + xb[r]];
+                const int end = cellStart[row + xe[r] + 1];
+                if (begin < end)
+                {
+                    visit(begin, end, dvec(xs[r], ys[iy], zs[iz]));
+                }
+            }
+        }
+    }
+}
+
+class CellList
+{
+public:
+    CellList() = default;
+
+    //- Sort the positions by cell of grid (the grid is copied). Along periodic
+    //  axes the positions must be wrapped (CellGrid::wrap). Buffers are reused.
+    void build(const std::vector<dvec>& x, const CellGrid& grid);
+
+    // -- Access
+    const CellGrid& grid() const { return grid_; }
+    int size() const { return int(sorted_.size()); }
+    int nCells() const { return int(cellStart_.size()) - 1; }
+    //- Start of each cell in sorted(); size nCells+1, cellStart[nCells] = size().
+    const std::vector<int>& cellStart() const { return cellStart_; }
+    //- Particle indices in cell order.
+    const std::vector<int>& sorted() const { return sorted_; }
+    //- Cell of particle i (as built).
+    int cellOf(int i) const { return cellOf_[i]; }
+    const std::vector<int>& cellOf() const { return cellOf_; }
+
+    //- The permutation that sorts the particles by cell, for
+    //  ParticleSet::applyPermutation (new[k] = old[order[k]]).
+    const std::vector<int>& order() const { return sorted_; }
+
+    //- After the set was reordered with applyPermutation(order()): the list now
+    //  describes the reordered set (sorted() becomes the identity) without a rebuild.
+    void afterApplyPermutation();
+
+    // -- Neighbours
+
+    //- Visit the candidate neighbours j of point xi: f(int j, const dvec& shift),
+    //  pair vector xi - (x[j] + shift). No distance filter; i itself is visited
+    //  when xi is a particle of this set.
+    template<class F>
+    void forEachNeighbour(const dvec& xi, F&& f) const
+    {
+        const int* s = sorted_.data();
+        sphFoam::forEachNeighbourRange(grid_, cellStart_.data(), xi,
+            [&](int begin, int end, const dvec& shift)
+            {
+                for (int k = begin; k < end; ++k)
+                {
+                    f(s[k], shift);
+                }
+            });
+    }
+
+    //- The cell ranges [begin, end) of sorted() holding the candidates of xi.
+    template<class V>
+    void forEachNeighbourRange(const dvec& xi, V&& visit) const
+    {
+        sphFoam::forEachNeighbourRange(grid_, cellStart_.data(), xi, visit);
+    }
+
+    //- Number of ordered pairs (i, j): i over query, j over x (the positions this
+    //  list was built from), |query_i - (x_j + shift)| < radius, leaving out j == i
+    //  when excludeSelf (query is then this same set). OpenMP. For tests and logs.
+    std::size_t countPairs(const std::vector<dvec>& query, const std::vector<dvec>& x,
+                           double radius, bool excludeSelf) const;
+
+    //- Number of candidates visited (no distance filter), for the cost log.
+    std::size_t countCandidates(const std::vector<dvec>& query) const;
+
+private:
+    CellGrid grid_;
+    std::vector<int> cellStart_;
+    std::vector<int> sorted_;
+    std::vector<int> cellOf_;
+    std::vector<int> cursor_;
+};
+} // namespace sphFoam

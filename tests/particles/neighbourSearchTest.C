@@ -1,0 +1,297 @@
+// The cell-linked neighbour search against brute force (minimum image).
+#include "CellList.H"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+using namespace sphFoam;
+
+namespace
+{
+struct Case
+{
+    std::string name;
+    dvec lower, upper;
+    double radius;
+    int dimension;
+    std::array<bool, 3> periodic;
+    int n;
+};
+
+std::ostream& operator<<(std::ostream& os, const Case& c)
+{
+    return os << c.name;
+}
+
+bool usedAxis(const Case& c, int a)
+{
+    return !(c.dimension == 2 && a == 1);
+}
+
+// Random positions, many of them on or near the box faces; along non-periodic
+// axes some lie outside the box (slightly, or far).
+std::vector<dvec> randomPositions(const Case& c, int n, std::mt19937& rng)
+{
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<dvec> x(n);
+    for (dvec& xi : x)
+    {
+        for (int a = 0; a < 3; ++a)
+        {
+            double& v = a == 0 ? xi.x : (a == 1 ? xi.y : xi.z);
+            if (!usedAxis(c, a))
+            {
+                v = 0;
+                continue;
+            }
+            const double lo = c.lower[a], hi = c.upper[a], L = hi - lo;
+            const double pick = u(rng);
+            if (pick < 0.06)
+            {
+                v = lo;
+            }
+            else if (pick < 0.12)
+            {
+                v = c.periodic[a] ? std::nextafter(hi, lo) : hi;
+            }
+            else if (pick < 0.16)
+            {
+                v = lo + 1e-3*c.radius*u(rng);
+            }
+            else if (pick < 0.20)
+            {
+                v = hi - 1e-3*c.radius*u(rng);
+            }
+            else if (pick < 0.21 && c.periodic[a])
+            {
+                v = hi;   // only through round-off of wrap, but allowed
+            }
+            else if (pick < 0.26 && !c.periodic[a])
+            {
+                // Outside: within a cell, or far.
+                const double d = (u(rng) < 0.7 ? 0.8 : 5.0)*c.radius*u(rng);
+                v = u(rng) < 0.5 ? lo - d : hi + d;
+            }
+            else
+            {
+                v = lo + L*u(rng);
+                if (c.periodic[a] && v >= hi) v = lo;
+            }
+        }
+    }
+    return x;
+}
+
+using PairSet = std::vector<std::pair<int, int>>;
+
+// Brute force with minimum image: the pairs (i, j) within radius, and the shift.
+PairSet brutePairs(const Case& c, const std::vector<dvec>& xq, const std::vector<dvec>& x, bool sameSet,
+                   std::vector<dvec>* shifts = nullptr)
+{
+    PairSet pairs;
+    const double r2 = c.radius*c.radius;
+    for (int i = 0; i < int(xq.size()); ++i)
+    {
+        for (int j = 0; j < int(x.size()); ++j)
+        {
+            if (sameSet && i == j) continue;
+            const dvec d = xq[i] - x[j];
+            dvec shift;
+            for (int a = 0; a < 3; ++a)
+            {
+                if (!c.periodic[a]) continue;
+                const double L = c.upper[a] - c.lower[a];
+                double& s = a == 0 ? shift.x : (a == 1 ? shift.y : shift.z);
+                if (d[a] > 0.5*L) s = L;
+                else if (d[a] < -0.5*L) s = -L;
+            }
+            if (magSqr(xq[i] - (x[j] + shift)) < r2)
+            {
+                pairs.emplace_back(i, j);
+                if (shifts) shifts->push_back(shift);
+            }
+        }
+    }
+    return pairs;
+}
+
+void checkAgainstBruteForce(const Case& c, unsigned seed)
+{
+    SCOPED_TRACE(c.name + ", seed " + std::to_string(seed));
+    std::mt19937 rng(seed);
+    const CellGrid grid(c.lower, c.upper, c.radius, c.dimension, c.periodic);
+    for (int a = 0; a < 3; ++a)
+    {
+        if (c.periodic[a])
+        {
+            EXPECT_GE(grid.nCells(a), 3);
+            EXPECT_GE(grid.cellSize(a), c.radius);
+            EXPECT_NEAR(grid.cellSize(a)*grid.nCells(a), c.upper[a] - c.lower[a], 1e-12);
+        }
+    }
+
+    // Same set, and a second (e.g. boundary) set queried by the first.
+    const std::vector<dvec> x = randomPositions(c, c.n, rng);
+    const std::vector<dvec> xb = randomPositions(c, c.n/2, rng);
+
+    for (int pass = 0; pass < 2; ++pass)
+    {
+        const bool sameSet = pass == 0;
+        const std::vector<dvec>& target = sameSet ? x : xb;
+        CellList cl;
+        cl.build(target, grid);
+        ASSERT_EQ(cl.nCells(), grid.nCells());
+        ASSERT_EQ(cl.cellStart().back(), int(target.size()));
+
+        std::vector<dvec> bruteShift;
+        const PairSet expected = brutePairs(c, x, target, sameSet, &bruteShift);
+
+        PairSet found;
+        std::vector<dvec> foundShift;
+        const double r2 = c.radius*c.radius;
+        std::size_t duplicates = 0;
+        for (int i = 0; i < int(x.size()); ++i)
+        {
+            std::vector<int> visited;
+            std::vector<std::pair<int, dvec>> near;
+            cl.forEachNeighbour(x[i], [&](int j, const dvec& shift)
+            {
+                visited.push_back(j);
+                if (sameSet && j == i) return;
+                if (magSqr(x[i] - (target[j] + shift)) < r2)
+                {
+                    near.emplace_back(j, shift);
+                }
+            });
+            std::sort(visited.begin(), visited.end());
+            duplicates += visited.end() - std::unique(visited.begin(), visited.end());
+            if (sameSet)
+            {
+                EXPECT_TRUE(std::binary_search(visited.begin(), visited.end(), i)) << "i = " << i;
+            }
+            std::sort(near.begin(), near.end(),
+                      [](const auto& a, const auto& b) { return a.first < b.first; });
+            for (const auto& [j, s] : near)
+            {
+                found.emplace_back(i, j);
+                foundShift.push_back(s);
+            }
+        }
+        EXPECT_EQ(duplicates, 0u) << "a candidate was visited twice";
+        ASSERT_EQ(found.size(), expected.size()) << (sameSet ? "same set" : "other set");
+        int shown = 0;
+        for (std::size_t k = 0; k < found.size(); ++k)
+        {
+            if (found[k] != expected[k] && shown++ < 5)
+            {
+                ADD_FAILURE() << "pair " << k << ": found (" << found[k].first << "," << found[k].second
+                              << ") expected (" << expected[k].first << "," << expected[k].second << ")";
+            }
+            if (found[k] == expected[k])
+            {
+                const dvec ds = foundShift[k] - bruteShift[k];
+                EXPECT_EQ(magSqr(ds), 0.0) << "shift of pair (" << found[k].first << "," << found[k].second << ")";
+            }
+        }
+        EXPECT_GT(expected.size(), 0u);
+
+        const std::size_t counted = cl.countPairs(x, target, c.radius, sameSet);
+        EXPECT_EQ(counted, expected.size());
+    }
+}
+
+const std::vector<Case>& cases()
+{
+    const std::array<bool, 3> none{false, false, false}, px{true, false, false},
+        pxz{true, false, true}, pxy{true, true, false}, all{true, true, true};
+    static const std::vector<Case> list = {
+        {"2D_nonPeriodic", dvec(0, 0, 0), dvec(2, 0, 1), 0.1, 2, none, 1500},
+        {"2D_nonPeriodic_radiusEqualsCell", dvec(0, 0, 0), dvec(1, 0, 0.5), 0.125, 2, none, 1200},
+        {"2D_nonPeriodic_boxBelowRadius", dvec(0, 0, 0), dvec(1, 0, 0.05), 0.125, 2, none, 800},
+        {"2D_periodicX", dvec(0, 0, 0), dvec(1, 0, 0.5), 0.1, 2, px, 1500},
+        {"2D_periodicX_radiusEqualsCell", dvec(0, 0, 0), dvec(1, 0, 0.5), 0.125, 2, px, 1500},
+        {"2D_periodicX_radiusJustBelowCell", dvec(0, 0, 0), dvec(1, 0, 0.5), 0.125*(1 - 1e-9), 2, px, 1500},
+        {"2D_periodicX_threeCells", dvec(0, 0, 0), dvec(0.75, 0, 1), 0.25, 2, px, 800},
+        {"2D_periodicX_threeCells_justBelow", dvec(-0.3, 0, -1), dvec(0.45, 0, 0), 0.2499, 2, px, 800},
+        {"2D_periodicXZ", dvec(-1.5, 0, 0.25), dvec(-0.5, 0, 1.0), 0.25, 2, pxz, 1000},
+        {"2D_periodicX_2km", dvec(0, 0, 0), dvec(2000, 0, 0.3), 0.03, 2, px, 1000},
+        {"3D_nonPeriodic", dvec(-0.5, -0.25, 0), dvec(1, 0.5, 0.6), 0.15, 3, none, 1500},
+        {"3D_nonPeriodic_radiusEqualsCell", dvec(0, 0, 0), dvec(1, 0.5, 0.75), 0.25, 3, none, 1000},
+        {"3D_periodicXY", dvec(0, 0, 0), dvec(1, 0.75, 0.5), 0.25, 3, pxy, 1200},
+        {"3D_periodicXY_justBelow", dvec(0.1, -0.2, 0), dvec(1.3, 0.7, 0.5), 0.2999, 3, pxy, 1200},
+        {"3D_fullyPeriodic", dvec(0, 0, 0), dvec(1, 0.9, 0.8), 0.2, 3, all, 1200},
+        {"3D_fullyPeriodic_threeCells", dvec(0, 0, 0), dvec(0.75, 0.75, 0.75), 0.25, 3, all, 800},
+    };
+    return list;
+}
+} // namespace
+
+class NeighbourSearch : public ::testing::TestWithParam<Case> {};
+
+TEST_P(NeighbourSearch, matchesBruteForce)
+{
+    for (unsigned seed : {1u, 7u, 42u, 2024u})
+    {
+        checkAgainstBruteForce(GetParam(), seed);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Particles, NeighbourSearch, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+// The 2 km case with particles crowded at both ends of the period, so that most
+// pairs cross the periodic seam.
+TEST(NeighbourSearch, seamOfA2kmPeriod)
+{
+    const CellGrid grid(dvec(0, 0, 0), dvec(2000, 0, 0.2), 0.03, 2, {true, false, false});
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<dvec> x(1500);
+    for (dvec& xi : x)
+    {
+        xi.x = u(rng) < 0.5 ? 0.15*u(rng) : 2000 - 0.15*u(rng);
+        xi.z = 0.2*u(rng);
+    }
+    CellList cl;
+    cl.build(x, grid);
+    std::size_t brute = 0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        for (std::size_t j = 0; j < x.size(); ++j)
+        {
+            if (i != j && magSqr(grid.minimumImage(x[i] - x[j])) < 0.03*0.03) ++brute;
+        }
+    }
+    EXPECT_GT(brute, 0u);
+    EXPECT_EQ(cl.countPairs(x, x, 0.03, true), brute);
+}
+
+// Rows along x are merged: at most 3 ranges per visit in 2-D away from a
+// periodic seam, 9 in 3-D.
+TEST(NeighbourSearch, mergedRows)
+{
+    const CellGrid g2(dvec(0, 0, 0), dvec(1, 0, 1), 0.1, 2, {true, false, false});
+    std::vector<dvec> x;
+    for (int i = 0; i < 100; ++i)
+        for (int k = 0; k < 100; ++k)
+            x.emplace_back(0.01*i + 0.005, 0, 0.01*k + 0.005);
+    CellList cl;
+    cl.build(x, g2);
+    int ranges = 0;
+    cl.forEachNeighbourRange(dvec(0.55, 0, 0.55), [&](int, int, const dvec&) { ++ranges; });
+    EXPECT_EQ(ranges, 3);
+    ranges = 0;
+    cl.forEachNeighbourRange(dvec(0.01, 0, 0.55), [&](int, int, const dvec&) { ++ranges; });
+    EXPECT_EQ(ranges, 6);   // split by the periodic seam
+    ranges = 0;
+    cl.forEachNeighbourRange(dvec(0.55, 0, 0.01), [&](int, int, const dvec&) { ++ranges; });
+    EXPECT_EQ(ranges, 2);   // bottom row of the box
+}
