@@ -3,3 +3,5 @@ function(sphfoam_application name)
   add_executable(${name} ${ARGN})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${SPHFOAM_BIN_DIR})
 endfunction()
+
+add_subdirectory(solvers/sphFoam)

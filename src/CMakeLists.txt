@@ -2,3 +2,6 @@
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(particles)
+add_subdirectory(sph)
+add_subdirectory(solver)
+add_subdirectory(backends/cpu)

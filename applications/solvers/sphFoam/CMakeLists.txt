@@ -1,0 +1,2 @@
+sphfoam_application(sphFoam sphFoam.C)
+target_link_libraries(sphFoam PRIVATE sphFoamCpu)

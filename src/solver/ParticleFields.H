@@ -1,0 +1,22 @@
+// Conversion between the solver's particle storage and the I/O field sets, and
+// reading a cloud of a time folder as particles (with clear errors).
+//   fluid cloud:    positions U rho p mass id
+//   boundary cloud: positions patch id
+#pragma once
+
+#include "ParticleSet.H"
+#include "fields/FieldSet.H"
+
+#include <filesystem>
+#include <string>
+
+namespace sphFoam
+{
+io::FieldSet fluidFields(const ParticleSet& fluid);
+io::FieldSet boundaryFields(const ParticleSet& boundary);
+
+//- Read <case>/<time>/lagrangian/<cloud> as particles. Missing fields that a
+//  cloud needs are FatalErrors naming the folder and the field.
+ParticleSet readParticles(const std::filesystem::path& caseDir, const std::string& timeName,
+                          const std::string& cloud);
+} // namespace sphFoam

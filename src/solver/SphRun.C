@@ -1,0 +1,170 @@
+#include "SphRun.H"
+
+#include "Integrator.H"
+#include "ParticleFields.H"
+
+#include "Time/Time.H"
+#include "argList/ArgList.H"
+#include "dictionary/Dictionary.H"
+#include "log/Banner.H"
+#include "timeFolders/TimeFolderWriter.H"
+#include "vtk/VtkSeriesWriter.H"
+
+#include <omp.h>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+
+namespace sphFoam
+{
+namespace
+{
+//- Order the patches as blockParticles numbered them (constant/domain), and
+//  insist that boundaryProperties describes each.
+void matchPatches(SceneParameters& scene, const std::filesystem::path& caseDir)
+{
+    const auto domainFile = caseDir / "constant" / "domain";
+    const Dictionary domain = Dictionary::read(domainFile);
+    const auto names = domain.getOrDefault<std::vector<std::string>>("patches", {});
+    std::vector<BoundaryPatch> ordered;
+    for (const auto& n : names)
+    {
+        const int i = scene.patchIndex(n);
+        if (i < 0)
+            throw FatalError((caseDir / "constant" / "boundaryProperties").string() + ": patch '" + n
+                             + "' (listed in " + domainFile.string() + ") has no entry");
+        ordered.push_back(scene.patches[i]);
+    }
+    scene.patches = ordered;
+}
+
+void printScene(const SceneParameters& s, const Backend& b, const Integrator& integ, std::size_t nFluid,
+                std::size_t nBoundary)
+{
+    std::cout << "Scene\n"
+              << "    dimension " << s.dimension << ", dx " << s.dx << " m, dxc " << s.dxc << " m, h " << s.h()
+              << " m (hdx " << s.hdx << ")\n"
+              << "    fluid particles " << nFluid << ", boundary particles " << nBoundary << "\n"
+              << "    kernel " << s.kernel << " (support " << s.support() << " m), integrator " << integ.name()
+              << " (" << integ.evaluationsPerStep() << " force evaluations a step), CFL " << s.CFL << "\n"
+              << "    viscosity " << s.viscosity << " alpha " << s.alpha << " beta " << s.beta
+              << ", density diffusion " << s.densityDiffusion;
+    if (s.densityDiffusion != "none") std::cout << " delta " << s.delta;
+    std::cout << "\n    rho0 " << s.rho0 << " cs " << s.cs << " gamma " << s.gamma << ", g (" << s.g.x << " "
+              << s.g.y << " " << s.g.z << ")\n    periodic";
+    const char* axes = "xyz";
+    bool any = false;
+    for (int a = 0; a < 3; ++a) if (s.periodic[a]) { std::cout << " " << axes[a]; any = true; }
+    if (!any) std::cout << " none";
+    std::cout << "\n";
+    for (const auto& p : s.patches)
+        std::cout << "    patch " << p.name << ": " << p.type << " d0 " << p.d0 << " p1 " << p.p1 << " p2 " << p.p2
+                  << " r0 " << p.r0 << "\n";
+    std::cout << "    instantiation " << b.name() << ", " << omp_get_max_threads() << " thread(s), precision "
+              << realName() << "\n"
+              << std::endl;
+}
+} // namespace
+
+RunSummary runSph(const ArgList& args, const BackendFactory& factory)
+{
+    const auto& caseDir = args.caseDir();
+    Time time(caseDir);
+    SceneParameters scene = SceneParameters::read(caseDir);
+    matchPatches(scene, caseDir);
+
+    const std::string start = time.startTimeName();
+    std::cout << "Create time: " << time.describe() << "\n" << std::endl;
+    std::cout << "Reading particles from " << start << "/lagrangian" << std::endl;
+    ParticleSet fluid = readParticles(caseDir, start, "fluid");
+    ParticleSet boundary = readParticles(caseDir, start, "boundary");
+    for (int patch : boundary.patch)
+        if (patch < 0 || patch >= int(scene.patches.size()))
+            throw FatalError((caseDir / start / "lagrangian/boundary/patch").string() + ": patch id "
+                             + std::to_string(patch) + " is not one of the " + std::to_string(scene.patches.size())
+                             + " patches of constant/domain");
+    if (fluid.empty()) throw FatalError((caseDir / start).string() + ": no fluid particles");
+
+    auto integrator = Integrator::New(scene.integrator, scene.verletEulerInterval);
+    std::unique_ptr<Backend> backend = factory(scene, fluid, boundary);
+    printScene(scene, *backend, *integrator, fluid.size(), boundary.size());
+
+    RunSummary summary;
+    if (args.dryRun())
+    {
+        std::cout << "-dry-run: case read and checked; nothing run or written" << std::endl;
+        return summary;
+    }
+
+    const io::StreamFormat format = time.binary() ? io::StreamFormat::binary : io::StreamFormat::ascii;
+    io::VtkSeriesWriter vtk(caseDir, time.value());
+    bool boundaryVtkWritten = false;
+
+    auto write = [&]() {
+        ParticleSet out;
+        backend->download(out);
+        io::CloudMap clouds{{"fluid", fluidFields(out)}, {"boundary", boundaryFields(boundary)}};
+        const std::string name = time.timeName();
+        io::writeTimeFolder(caseDir, name, io::TimeInfo{time.value(), time.timeIndex(), time.deltaT(), time.deltaT0()},
+                            clouds, format, time.writePrecision());
+        if (boundaryVtkWritten) clouds.erase("boundary");
+        vtk.write(time.value(), time.timeIndex(), clouds);
+        boundaryVtkWritten = true;
+        for (const auto& old : time.recordWrite(name)) std::filesystem::remove_all(caseDir / old);
+        std::cout << "    wrote " << name << std::endl;
+    };
+
+    const double h = scene.h();
+    auto chooseDt = [&](const StepLimits& limits) {
+        const double dt = time.adjustTimeStep() ? stableTimeStep(limits, h, scene.cs, scene.CFL)
+                                                : time.controlDict().get<double>("deltaT");
+        if (!(dt > 0) || !std::isfinite(dt))
+            throw FatalError("time step " + std::to_string(dt) + " at time " + time.timeName()
+                             + ": the flow has blown up (non-finite accelerations)");
+        time.setDeltaT(dt);
+        return time.deltaT();
+    };
+
+    const double logInterval = time.controlDict().getOrDefault<double>("logInterval", 5.0);
+    const double loopStart = elapsedClockTime();
+    double lastLog = loopStart;
+    long lastLogStep = 0;
+    std::cout << "Starting time loop\n" << std::endl;
+
+    while (time.running())
+    {
+        if (summary.steps > 0 && summary.steps % scene.reorderInterval == 0) backend->reorder();
+        const StepLimits limits = integrator->advance(*backend, chooseDt);
+        ++time;
+        ++summary.steps;
+        summary.pairs += limits.pairs;
+
+        const double now = elapsedClockTime();
+        if (now - lastLog >= logInterval || !time.running())
+        {
+            const double rate = double(summary.steps - lastLogStep) / std::max(now - lastLog, 1e-9);
+            const double simRate = (time.value() - time.startTime()) / std::max(now - loopStart, 1e-9);
+            const double eta = simRate > 0 ? (time.endTime() - time.value()) / simRate : 0;
+            std::cout << "Time = " << time.timeName() << "  deltaT = " << std::setprecision(4) << time.deltaT()
+                      << "  steps/s = " << std::setprecision(3) << rate << "  max|U| = " << limits.maxSpeed
+                      << "  ETA " << std::fixed << std::setprecision(0) << eta << " s" << std::defaultfloat
+                      << std::setprecision(6) << std::endl;
+            if (const std::size_t out = backend->countOutside())
+                std::cout << "    warning: " << out << " fluid particles outside the domain" << std::endl;
+            lastLog = now;
+            lastLogStep = summary.steps;
+        }
+
+        if (time.writeTime())
+        {
+            write();
+            time.readIfModified();
+        }
+    }
+
+    summary.loopSeconds = elapsedClockTime() - loopStart;
+    std::cout << "\nSteps " << summary.steps << ", pair interactions " << summary.pairs << " in "
+              << summary.loopSeconds << " s: " << std::setprecision(4) << summary.gpips() << " GPIPS" << std::endl;
+    return summary;
+}
+} // namespace sphFoam

@@ -1,0 +1,30 @@
+// The time loop of sphFoam: read the case, pick the back end and integrator,
+// step to endTime, write time folders and VTK per controlDict, log progress,
+// and report pair interactions and GPIPS at the end.
+#pragma once
+
+#include "Backend.H"
+#include "SceneParameters.H"
+
+#include <functional>
+#include <memory>
+
+namespace sphFoam
+{
+class ArgList;
+class ParticleSet;
+
+using BackendFactory =
+    std::function<std::unique_ptr<Backend>(const SceneParameters&, const ParticleSet&, const ParticleSet&)>;
+
+struct RunSummary
+{
+    long steps = 0;
+    unsigned long long pairs = 0;   //!< pair interactions evaluated (within the support)
+    double loopSeconds = 0;
+    double gpips() const { return loopSeconds > 0 ? double(pairs) / loopSeconds * 1e-9 : 0; }
+};
+
+//- Run the case of args; returns the summary. Throws FatalError on bad input.
+RunSummary runSph(const ArgList& args, const BackendFactory& factory);
+} // namespace sphFoam
