@@ -1,0 +1,95 @@
+#include "vtk/VtkSeriesWriter.H"
+
+#include "error/error.H"
+
+#include <algorithm>
+#include <cmath>
+#include <system_error>
+
+namespace fs = std::filesystem;
+
+namespace sphFoam
+{
+namespace io
+{
+bool sameTime(double a, double b)
+{
+    return std::abs(a - b) <= 1e-12 * std::max({1.0, std::abs(a), std::abs(b)});
+}
+
+namespace
+{
+std::string folderName(const fs::path& caseDir)
+{
+    fs::path p = fs::absolute(caseDir).lexically_normal();
+    std::string n = p.filename().string();
+    if (n.empty()) n = p.parent_path().filename().string();
+    return n.empty() ? std::string("case") : n;
+}
+} // namespace
+
+VtkSeriesWriter::VtkSeriesWriter(const fs::path& caseDir, double startTime, const std::string& caseName,
+                                 const VtpOptions& opts)
+    : caseDir_(caseDir), startTime_(startTime), caseName_(caseName.empty() ? folderName(caseDir) : caseName),
+      opts_(opts)
+{}
+
+std::string VtkSeriesWriter::seriesName(const std::string& cloud) const
+{
+    return cloud == "fluid" ? caseName_ : caseName_ + "_" + cloud;
+}
+
+fs::path VtkSeriesWriter::pvdFile(const std::string& cloud) const
+{
+    return vtkDir() / (seriesName(cloud) + ".pvd");
+}
+
+fs::path VtkSeriesWriter::vtpFile(const std::string& cloud, long index) const
+{
+    return vtkDir() / (seriesName(cloud) + "_" + std::to_string(index) + ".vtp");
+}
+
+std::vector<PvdEntry> VtkSeriesWriter::entries(const std::string& cloud) const
+{
+    const auto it = series_.find(cloud);
+    return it == series_.end() ? std::vector<PvdEntry>() : it->second;
+}
+
+void VtkSeriesWriter::write(double time, long index, const CloudMap& clouds)
+{
+    for (const auto& c : clouds)
+    {
+        const std::string& cloud = c.first;
+        auto it = series_.find(cloud);
+        if (it == series_.end())
+        {
+            std::vector<PvdEntry> kept;
+            const fs::path pvd = pvdFile(cloud);
+            std::error_code ec;
+            if (fs::exists(pvd, ec))
+            {
+                for (const PvdEntry& e : readPvd(pvd))
+                {
+                    if (e.time < startTime_ && !sameTime(e.time, startTime_)) kept.push_back(e);
+                }
+            }
+            it = series_.emplace(cloud, std::move(kept)).first;
+        }
+
+        const fs::path vtp = vtpFile(cloud, index);
+        writeVtp(vtp, c.second, opts_);
+
+        std::vector<PvdEntry>& list = it->second;
+        list.erase(std::remove_if(list.begin(), list.end(),
+                                  [&](const PvdEntry& e) {
+                                      return sameTime(e.time, time) || e.file == vtp.filename().string();
+                                  }),
+                   list.end());
+        list.push_back(PvdEntry{time, vtp.filename().string()});
+        std::stable_sort(list.begin(), list.end(),
+                         [](const PvdEntry& a, const PvdEntry& b) { return a.time < b.time; });
+        writePvd(pvdFile(cloud), list);
+    }
+}
+} // namespace io
+} // namespace sphFoam
