@@ -65,6 +65,8 @@ public:
     Entry(std::string keyword, std::unique_ptr<Dictionary> dict, std::string file, int line);
     Entry(const Entry&);
     Entry& operator=(const Entry&);
+    Entry(Entry&&) noexcept;              //!< moves keep the sub-dictionary's address
+    Entry& operator=(Entry&&) noexcept;
     ~Entry();
 
     const std::string& keyword() const { return keyword_; }
@@ -184,7 +186,9 @@ T Dictionary::getOrDefault(const std::string& keyword, const T& deflt) const
 //- Format a double as OpenFOAM writes scalars (general format, given precision).
 std::string formatScalar(double v, int precision = 6);
 
-//- Standard FoamFile header for a file of the given class/object/location.
+//- Standard FoamFile header for a file of the given class/object/location:
+//  a dictionary holding the one sub-dictionary FoamFile { version format class
+//  [location] object }, to which the file's entries can be added before write.
 Dictionary foamFileHeader(const std::string& className, const std::string& object,
                           const std::string& location = "", const std::string& format = "ascii");
 } // namespace sphFoam
