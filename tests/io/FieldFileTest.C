@@ -118,7 +118,10 @@ TEST(FieldFile, AsciiRoundTripToPrecision)
         {
             // exactly what %.<prec>g gives, and within half a unit of the last digit
             EXPECT_EQ(d.scalars[i], std::strtod(formatGeneral(v[i], prec).c_str(), nullptr));
-            if (std::abs(v[i]) >= DBL_MIN) EXPECT_LE(std::abs(d.scalars[i] - v[i]), tol * std::abs(v[i])) << i;
+            if (std::abs(v[i]) >= DBL_MIN)
+            {
+                EXPECT_LE(std::abs(d.scalars[i] - v[i]), tol * std::abs(v[i])) << i;
+            }
         }
         if (prec == 17)
         {
