@@ -1,0 +1,229 @@
+// Dictionary errors: every class of malformed input gives a FatalIOError that
+// names file, line and keyword and says what was expected; garbage never crashes.
+#include "dictionary/Dictionary.H"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <random>
+#include <string>
+
+using namespace sphFoam;
+
+namespace
+{
+const std::string malformed = std::string(SPHFOAM_TEST_DATA) + "/dictionaries/malformed/";
+const std::string valid = std::string(SPHFOAM_TEST_DATA) + "/dictionaries/valid/";
+
+struct Case
+{
+    const char* file;
+    int line;
+    const char* keyword;
+    const char* what;
+    std::function<void(const Dictionary&)> use;   // empty: reading fails
+};
+
+const std::vector<Case>& cases()
+{
+    static const std::vector<Case> c = {
+        {"missingKeyword", 3, "tolerance", "is required in dictionary 'solver' but missing",
+         [](const Dictionary& d) { d.subDict("solver").get<double>("tolerance"); }},
+        {"unknownVariable", 2, "b", "uses unknown variable '$c'", {}},
+        {"unknownScopedVariable", 2, "c", "uses unknown variable '$a.z'", {}},
+        {"missingInclude", 2, "#include", "cannot open file \"nothere\"", {}},
+        {"includeWithoutName", 2, "#include", "expects a file name", {}},
+        {"recursiveInclude", 2, "#include", "nested too deeply", {}},
+        {"unclosedBrace", 3, "s", "missing '}'", {}},
+        {"unclosedList", 2, "b", "has an unclosed '(': missing ')'", {}},
+        {"unclosedString", 2, "b", "unclosed string", {}},
+        {"unclosedComment", 2, "a", "unclosed comment", {}},
+        {"badNumber", 3, "dx", "expects a scalar, got 'abc'",
+         [](const Dictionary& d) { d.get<double>("dx"); }},
+        {"vectorWrongLength", 2, "g", "expects a vector (x y z), got '(1 2)'",
+         [](const Dictionary& d) { d.get<dvec>("g"); }},
+        {"duplicateKeyword", 3, "a", "is duplicated in dictionary", {}},
+        {"duplicateSubDict", 3, "s", "first at line 1, again at line 3", {}},
+        {"missingSemicolonNewline", 2, "b", "missing ';' after its value '2' (line 3 starts with 'c')", {}},
+        {"missingSemicolonTrailing", 2, "b", "expects a single scalar; missing ';' after '2'?",
+         [](const Dictionary& d) { d.get<double>("b"); }},
+        {"missingSemicolonEof", 2, "b", "missing ';'", {}},
+        {"missingSemicolonBeforeBrace", 3, "a", "missing ';' after its value '1'", {}},
+        {"keywordWithoutValue", 2, "b", "has no value", {}},
+        {"unbalancedBrace", 2, "a", "unmatched '}'", {}},
+        {"unbalancedParen", 2, "b", "unmatched ')'", {}},
+        {"mismatchedBrackets", 2, "b", "closed by ']'", {}},
+        {"keywordExpected", 2, "a", "where a keyword was expected", {}},
+        {"emptyValue", 1, "a", "expects a scalar, got nothing",
+         [](const Dictionary& d) { d.get<double>("a"); }},
+        {"unknownDirective", 2, "#includeFunc", "is an unknown directive", {}},
+        {"badInteger", 2, "n", "expects an integer, got '1.5'",
+         [](const Dictionary& d) { d.get<int>("n"); }},
+        {"badSwitch", 2, "flag", "expects a switch (true/false, on/off, yes/no), got 'maybe'",
+         [](const Dictionary& d) { d.get<bool>("flag"); }},
+        {"badWordChoice", 2, "kernel", "expects one of (cubic wendland), got 'quintic'",
+         [](const Dictionary& d) { d.getWord("kernel", {"cubic", "wendland"}); }},
+        {"countedListMismatch", 2, "l", "expects a list of 3 integers (as its size says), got 2",
+         [](const Dictionary& d) { d.get<std::vector<int>>("l"); }},
+        {"primitiveMerge", 2, "$x", "must name a dictionary", {}},
+        {"dictionaryInValue", 2, "a", "a dictionary, inside a value", {}},
+        {"dictionaryAsScalar", 2, "s", "expects a scalar, got a dictionary",
+         [](const Dictionary& d) { d.get<double>("s"); }},
+        {"scalarAsDictionary", 2, "s", "expects a sub-dictionary { ... }, got '2'",
+         [](const Dictionary& d) { d.subDict("s"); }},
+    };
+    return c;
+}
+} // namespace
+
+class DictionaryMalformed : public ::testing::TestWithParam<Case> {};
+
+TEST_P(DictionaryMalformed, ReportsFileLineKeyword)
+{
+    const Case& c = GetParam();
+    const std::string path = malformed + c.file;
+    try
+    {
+        const Dictionary d = Dictionary::read(path);
+        ASSERT_TRUE(bool(c.use)) << c.file << " was read without error";
+        c.use(d);
+        FAIL() << c.file << ": no error";
+    }
+    catch (const FatalIOError& e)
+    {
+        const std::string msg = e.what();
+        const std::string where = path + ":" + std::to_string(c.line) + ": ";
+        EXPECT_EQ(msg.rfind(where, 0), 0u) << msg;
+        EXPECT_NE(msg.find("keyword '" + std::string(c.keyword) + "'"), std::string::npos) << msg;
+        EXPECT_NE(msg.find(c.what), std::string::npos) << msg;
+        EXPECT_EQ(e.line(), c.line) << msg;
+        EXPECT_EQ(e.keyword(), c.keyword) << msg;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, DictionaryMalformed, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.file); });
+
+TEST(DictionaryErrors, MissingKeywordAtTopLevelNamesTheFile)
+{
+    const Dictionary d = Dictionary::parse("a 1;", "system/testDict");
+    try
+    {
+        d.get<double>("dx");
+        FAIL();
+    }
+    catch (const FatalIOError& e)
+    {
+        EXPECT_STREQ(e.what(), "system/testDict: keyword 'dx' is required in dictionary 'system/testDict' but missing");
+    }
+}
+
+TEST(DictionaryErrors, GetCheckReportsExpectation)
+{
+    const Dictionary d = Dictionary::parse("a 1;\ndx -0.1;", "t");
+    try
+    {
+        d.getCheck<double>("dx", [](double v) { return v > 0; }, "a positive scalar");
+        FAIL();
+    }
+    catch (const FatalIOError& e)
+    {
+        EXPECT_STREQ(e.what(), "t:2: keyword 'dx' expects a positive scalar, got '-0.1'");
+    }
+}
+
+TEST(DictionaryErrors, TypeMismatches)
+{
+    const Dictionary d = Dictionary::parse(
+        "s 1.5; w word; v (1 2 3); l (1 a); u -1; big 99999999999; t 1 2; g (1 2 3) x;", "t");
+    EXPECT_THROW(d.get<int>("s"), FatalIOError);
+    EXPECT_THROW(d.get<double>("w"), FatalIOError);
+    EXPECT_THROW(d.get<std::string>("v"), FatalIOError);
+    EXPECT_THROW(d.get<double>("v"), FatalIOError);
+    EXPECT_THROW(d.get<std::vector<double>>("l"), FatalIOError);
+    EXPECT_THROW(d.get<unsigned>("u"), FatalIOError);
+    EXPECT_THROW(d.get<int>("big"), FatalIOError);
+    EXPECT_EQ(d.get<long>("big"), 99999999999L);
+    EXPECT_THROW(d.get<std::vector<dvec>>("v"), FatalIOError);
+    EXPECT_THROW(d.get<DimensionSet>("v"), FatalIOError);
+    EXPECT_THROW(d.get<bool>("s"), FatalIOError);
+    EXPECT_THROW(d.get<std::vector<int>>("t"), FatalIOError);
+    EXPECT_THROW(d.get<dvec>("g"), FatalIOError);
+    EXPECT_THROW(d.subDict("nothere"), FatalIOError);
+    EXPECT_THROW(d.lookupEntry("nothere"), FatalIOError);
+    EXPECT_THROW(d.findEntry("s")->dict(), FatalIOError);
+    EXPECT_THROW(Dictionary::read(malformed + "doesNotExist"), FatalIOError);
+}
+
+// Fuzz-like garbage: random bytes and random mutations of valid files must
+// either parse or throw FatalIOError, and typed look-ups on whatever was read
+// must do the same: never crash, never another exception type.
+TEST(DictionaryErrors, GarbageNeverCrashes)
+{
+    std::vector<std::string> seeds;
+    for (const char* f : {"syntax", "variables", "merging", "directives"})
+    {
+        std::ifstream in(valid + f);
+        seeds.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    const std::string alphabet = "abc019.-+eE(){}[];\"\\$#/*:,<> \n\t";
+    std::mt19937 rng(12345);
+    int parsed = 0;
+    for (int n = 0; n < 3000; ++n)
+    {
+        std::string s;
+        if (n % 3 == 0)
+        {
+            const size_t len = rng() % 200;
+            for (size_t k = 0; k < len; ++k)
+                s += n % 2 ? char(rng() % 256) : alphabet[rng() % alphabet.size()];
+        }
+        else
+        {
+            s = seeds[rng() % seeds.size()];
+            const int edits = 1 + int(rng() % 6);
+            for (int e = 0; e < edits && !s.empty(); ++e)
+            {
+                const size_t at = rng() % s.size();
+                switch (rng() % 3)
+                {
+                    case 0: s.erase(at, 1 + rng() % 8); break;
+                    case 1: s.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
+                    default: s[at] = alphabet[rng() % alphabet.size()]; break;
+                }
+            }
+        }
+        try
+        {
+            const Dictionary d = Dictionary::parse(s, valid + "fuzz");
+            ++parsed;
+            std::function<void(const Dictionary&)> probe = [&](const Dictionary& x)
+            {
+                for (const Entry& e : x.entries())
+                {
+                    if (e.isDict()) { probe(e.dict()); continue; }
+                    const std::string& k = e.keyword();
+                    try { x.get<double>(k); } catch (const FatalIOError&) {}
+                    try { x.get<int>(k); } catch (const FatalIOError&) {}
+                    try { x.get<bool>(k); } catch (const FatalIOError&) {}
+                    try { x.get<std::string>(k); } catch (const FatalIOError&) {}
+                    try { x.get<dvec>(k); } catch (const FatalIOError&) {}
+                    try { x.get<std::vector<double>>(k); } catch (const FatalIOError&) {}
+                    try { x.get<std::vector<dvec>>(k); } catch (const FatalIOError&) {}
+                    try { x.get<std::vector<std::string>>(k); } catch (const FatalIOError&) {}
+                    try { x.get<DimensionSet>(k); } catch (const FatalIOError&) {}
+                }
+            };
+            probe(d);
+            const Dictionary back = Dictionary::parse(d.toString(), valid + "fuzzBack");
+            EXPECT_EQ(back.toc(), d.toc()) << s;
+        }
+        catch (const FatalIOError& e)
+        {
+            EXPECT_GT(std::string(e.what()).size(), 0u);
+        }
+    }
+    EXPECT_GT(parsed, 10);
+}
