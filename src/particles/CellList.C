@@ -24,7 +24,7 @@ void CellList::build(const std::vector<dvec>& x, const CellGrid& grid)
 
     const dvec* px = x.data();
     int* cell = cellOf_.data();
-#pragma omp parallel for schedule(static) if (n > 50000)
+#pragma omp parallel for schedule(static) if (n > 200000)
     for (int i = 0; i < n; ++i)
     {
         cell[i] = grid.cellIndex(px[i]);
@@ -43,10 +43,14 @@ void CellList::build(const std::vector<dvec>& x, const CellGrid& grid)
     cursor_.assign(cellStart_.begin(), cellStart_.end() - 1);
     int* cur = cursor_.data();
     int* s = sorted_.data();
+    bool identity = true;
     for (int i = 0; i < n; ++i)
     {
-        s[cur[cell[i]]++] = i;
+        const int k = cur[cell[i]]++;
+        s[k] = i;
+        identity = identity && k == i;
     }
+    inCellOrder_ = identity;
 }
 
 void CellList::afterApplyPermutation()
@@ -62,6 +66,7 @@ void CellList::afterApplyPermutation()
     {
         sorted_[k] = k;
     }
+    inCellOrder_ = true;
 }
 
 std::size_t CellList::countPairs(const std::vector<dvec>& query, const std::vector<dvec>& x,

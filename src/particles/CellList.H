@@ -16,7 +16,10 @@
 // so a row of cells along x is one contiguous range of sorted(). Within a cell,
 // particles keep their index order (the sort is stable): after
 // ParticleSet::applyPermutation(cl.order()) the set is in cell order, and
-// afterApplyPermutation() brings the list up to date without a rebuild.
+// afterApplyPermutation() brings the list up to date without a rebuild; the
+// visit of a set in cell order skips the indirection through sorted() (twice as
+// fast in a 2-D sweep), so keep the fluid sorted every few steps and sort the
+// static boundary set once.
 //
 // The visit goes over the 3x3 (2-D) / 3x3x3 (3-D) cells around the point's cell,
 // each candidate exactly once, with no distance filter (the caller tests r^2
@@ -163,6 +166,11 @@ public:
     int cellOf(int i) const { return cellOf_[i]; }
     const std::vector<int>& cellOf() const { return cellOf_; }
 
+    //- True when the set is in cell order: sorted() is the identity (after
+    //  afterApplyPermutation(), or a build over a set already in cell order).
+    //  Sort a static boundary set once at start-up to get there for good.
+    bool inCellOrder() const { return inCellOrder_; }
+
     //- The permutation that sorts the particles by cell, for
     //  ParticleSet::applyPermutation (new[k] = old[order[k]]).
     const std::vector<int>& order() const { return sorted_; }
@@ -176,21 +184,40 @@ public:
     //- Visit the candidate neighbours j of point xi: f(int j, const dvec& shift),
     //  pair vector xi - (x[j] + shift). No distance filter; i itself is visited
     //  when xi is a particle of this set.
+    //  In cell order (inCellOrder()) the indirection through sorted() is skipped:
+    //  about twice as fast.
     template<class F>
     void forEachNeighbour(const dvec& xi, F&& f) const
     {
-        const int* s = sorted_.data();
-        sphFoam::forEachNeighbourRange(grid_, cellStart_.data(), xi,
-            [&](int begin, int end, const dvec& shift)
-            {
-                for (int k = begin; k < end; ++k)
+        if (inCellOrder_)
+        {
+            sphFoam::forEachNeighbourRange(grid_, cellStart_.data(), xi,
+                [&](int begin, int end, const dvec& shift)
                 {
-                    f(s[k], shift);
-                }
-            });
+                    for (int j = begin; j < end; ++j)
+                    {
+                        f(j, shift);
+                    }
+                });
+        }
+        else
+        {
+            const int* s = sorted_.data();
+            sphFoam::forEachNeighbourRange(grid_, cellStart_.data(), xi,
+                [&](int begin, int end, const dvec& shift)
+                {
+                    for (int k = begin; k < end; ++k)
+                    {
+                        f(s[k], shift);
+                    }
+                });
+        }
     }
 
-    //- The cell ranges [begin, end) of sorted() holding the candidates of xi.
+    //- The cell ranges [begin, end) of sorted() holding the candidates of xi:
+    //  visit(int begin, int end, const dvec& shift). In cell order, positions in
+    //  sorted() are particle indices, and a loop `xs = xi - shift; for j in
+    //  [begin, end): d = xs - x[j]` is the tightest form of the pair loop.
     template<class V>
     void forEachNeighbourRange(const dvec& xi, V&& visit) const
     {
@@ -212,5 +239,6 @@ private:
     std::vector<int> sorted_;
     std::vector<int> cellOf_;
     std::vector<int> cursor_;
+    bool inCellOrder_ = true;
 };
 } // namespace sphFoam

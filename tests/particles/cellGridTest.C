@@ -174,7 +174,14 @@ TEST(CellListTiming, lattice2D)
     const auto t1 = clk::now();
     const std::size_t pairsUnsorted = cl.countPairs(s.x, s.x, 3*dx, true);
     const auto t2 = clk::now();
-    s.applyPermutation(cl.order());
+    const std::vector<int> order = cl.order();
+    s.applyPermutation(order);   // first call: allocates the scratch buffers
+    const auto t2b = clk::now();
+    ParticleSet again = s;
+    const auto t2c = clk::now();
+    again.applyPermutation(order);
+    again.applyPermutation(order);
+    const auto t2d = clk::now();
     cl.afterApplyPermutation();
     const auto t3 = clk::now();
     const std::size_t pairsSorted = cl.countPairs(s.x, s.x, 3*dx, true);
@@ -182,11 +189,13 @@ TEST(CellListTiming, lattice2D)
     const std::size_t candidates = cl.countCandidates(s.x);
 
     EXPECT_EQ(pairsSorted, pairsUnsorted);
+    EXPECT_TRUE(cl.inCellOrder());
+    (void)t3;
     const double n = double(s.size());
-    std::printf("[timing] %zu particles: build %.2f ms (%.1f ns/particle); permute %.2f ms;\n"
+    std::printf("[timing] %zu particles: build %.2f ms (%.1f ns/particle); permute %.2f ms (first), %.2f ms (again);\n"
                 "[timing] pair sweep unsorted %.2f ms, sorted %.2f ms (%.1f ns/particle, %.2f ns/candidate);\n"
                 "[timing] %.1f neighbours, %.1f candidates per particle\n",
-                s.size(), ms(t1 - t0)/reps, 1e6*ms(t1 - t0)/reps/n, ms(t3 - t2),
+                s.size(), ms(t1 - t0)/reps, 1e6*ms(t1 - t0)/reps/n, ms(t2b - t2), ms(t2d - t2c)/2,
                 ms(t2 - t1), ms(t4 - t3), 1e6*ms(t4 - t3)/n, 1e6*ms(t4 - t3)/double(candidates),
                 double(pairsSorted)/n, double(candidates)/n);
 }

@@ -123,6 +123,9 @@ PairSet brutePairs(const Case& c, const std::vector<dvec>& xq, const std::vector
     return pairs;
 }
 
+void checkSets(const Case& c, const CellGrid& grid, const std::vector<dvec>& x,
+               const std::vector<dvec>& xb, bool inCellOrder);
+
 void checkAgainstBruteForce(const Case& c, unsigned seed)
 {
     SCOPED_TRACE(c.name + ", seed " + std::to_string(seed));
@@ -138,16 +141,34 @@ void checkAgainstBruteForce(const Case& c, unsigned seed)
         }
     }
 
-    // Same set, and a second (e.g. boundary) set queried by the first.
-    const std::vector<dvec> x = randomPositions(c, c.n, rng);
-    const std::vector<dvec> xb = randomPositions(c, c.n/2, rng);
+    // Same set, and a second (e.g. boundary) set queried by the first; then both
+    // again once sorted by cell (the visit without indirection).
+    std::vector<dvec> x = randomPositions(c, c.n, rng);
+    std::vector<dvec> xb = randomPositions(c, c.n/2, rng);
+    checkSets(c, grid, x, xb, false);
 
+    for (std::vector<dvec>* v : {&x, &xb})
+    {
+        CellList cl;
+        cl.build(*v, grid);
+        std::vector<dvec> y(v->size());
+        for (std::size_t k = 0; k < y.size(); ++k) y[k] = (*v)[cl.order()[k]];
+        v->swap(y);
+    }
+    checkSets(c, grid, x, xb, true);
+}
+
+void checkSets(const Case& c, const CellGrid& grid, const std::vector<dvec>& x,
+               const std::vector<dvec>& xb, bool inCellOrder)
+{
+    SCOPED_TRACE(inCellOrder ? "in cell order" : "unsorted");
     for (int pass = 0; pass < 2; ++pass)
     {
         const bool sameSet = pass == 0;
         const std::vector<dvec>& target = sameSet ? x : xb;
         CellList cl;
         cl.build(target, grid);
+        EXPECT_EQ(cl.inCellOrder(), inCellOrder);
         ASSERT_EQ(cl.nCells(), grid.nCells());
         ASSERT_EQ(cl.cellStart().back(), int(target.size()));
 

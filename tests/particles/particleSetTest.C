@@ -99,6 +99,7 @@ TEST(ParticleSet, applyPermutationKeepsFieldsTogether)
     const CellGrid grid(dvec(0, 0, 0), dvec(4, 0, 1), 0.1, 2, {true, false, false});
     CellList cl;
     cl.build(s.x, grid);
+    EXPECT_FALSE(cl.inCellOrder());
     for (int k = 1; k < n; ++k)
     {
         EXPECT_LE(cl.cellOf(cl.sorted()[k - 1]), cl.cellOf(cl.sorted()[k]));
@@ -112,8 +113,10 @@ TEST(ParticleSet, applyPermutationKeepsFieldsTogether)
 
     // The list follows the permutation without a rebuild, and matches a rebuild.
     cl.afterApplyPermutation();
+    EXPECT_TRUE(cl.inCellOrder());
     CellList rebuilt;
     rebuilt.build(s.x, grid);
+    EXPECT_TRUE(rebuilt.inCellOrder());
     EXPECT_EQ(cl.sorted(), rebuilt.sorted());
     EXPECT_EQ(cl.cellOf(), rebuilt.cellOf());
     EXPECT_EQ(cl.cellStart(), rebuilt.cellStart());
