@@ -10,7 +10,9 @@
 //   periodic axis      n = floor(L / radius) cells of size L/n >= radius, tiling
 //                      the period exactly; n >= 3 is required (with fewer, a
 //                      neighbour would be found twice, through two images) -> FatalError
-//   non-periodic axis  n = max(1, floor(L / radius)), size L/n >= radius.
+//   non-periodic axis  n = max(1, floor(L / radius)), size L/n >= radius
+//                      (n is lowered by one where round-off in L/radius would
+//                      give cells a hair below the radius, on either kind of axis).
 //                      A particle outside the box is clamped into the edge cell.
 //                      The neighbour search stays exact whatever the distance to
 //                      the box (clamping cannot move two particles less than a cell
@@ -60,7 +62,7 @@ public:
     SPH_HD int nCells(int a) const { return n_[a]; }
     //- Total number of cells.
     SPH_HD int nCells() const { return n_[0]*n_[1]*n_[2]; }
-    //- Cell size along an axis (>= radius, except along an axis of one cell).
+    //- Cell size along an axis (>= radius; 0 along y in 2-D).
     SPH_HD double cellSize(int a) const { return cs_[a]; }
 
     // -- Cells
