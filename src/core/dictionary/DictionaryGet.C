@@ -38,7 +38,7 @@ const Tokens& primitive(const Dictionary& d, const std::string& kw, const std::s
 void noTrailing(const Dictionary& d, const std::string& kw, const std::string& what, const Tokens& t, size_t end)
 {
     if (end < t.size() && t[end].kind == Token::Kind::punctuation)
-        d.fatal(kw, "expects a " + what + ", got " + quoted(t, 0, t.size()));
+        d.fatal(kw, std::string("expects ") + (what[0] == 'i' ? "an " : "a ") + what + ", got " + quoted(t, 0, t.size()));
     if (end < t.size())
         d.fatal(kw, "expects a single " + what + "; missing ';' after '" + t[end - 1].text + "'? (found " +
                         quoted(t, end, t.size()) + " after it)");
