@@ -5,3 +5,4 @@ function(sphfoam_application name)
 endfunction()
 
 add_subdirectory(solvers/sphFoam)
+add_subdirectory(utilities/preProcessing/blockParticles)

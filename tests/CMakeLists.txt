@@ -23,3 +23,8 @@ sphfoam_test_dir(core sphFoamCore)
 sphfoam_test_dir(io sphFoamIO)
 sphfoam_test_dir(particles sphFoamParticles)
 sphfoam_test_dir(openfoam sphFoamCore)
+sphfoam_test_dir(sph sphFoamSolver)
+
+# Validation: whole tutorial runs through the installed applications (minutes).
+sphfoam_test_dir(validation sphFoamIO)
+add_dependencies(test_validation sphFoam blockParticles)

@@ -1,0 +1,2 @@
+sphfoam_application(blockParticles blockParticles.C)
+target_link_libraries(blockParticles PRIVATE sphFoamGeneration)

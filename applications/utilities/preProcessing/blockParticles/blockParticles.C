@@ -1,0 +1,55 @@
+// blockParticles: fills a case with particles from system/blockParticlesDict.
+// Writes 0/lagrangian/{fluid,boundary}, 0/uniform/time, constant/domain and a
+// VTK file of the initial particles (VTK/<case>.pvd at time 0) to inspect.
+#include "BlockParticles.H"
+
+#include "dictionary/Dictionary.H"
+#include "error/error.H"
+#include "log/Banner.H"
+#include "solver/ParticleFields.H"
+#include "timeFolders/TimeFolderWriter.H"
+#include "util/AtomicFile.H"
+#include "vtk/VtkSeriesWriter.H"
+
+#include <fstream>
+#include <iostream>
+
+int main(int argc, char** argv)
+{
+    using namespace sphFoam;
+    return runApplication(argc, argv, "blockParticles",
+        "Generate fluid and boundary particles from system/blockParticlesDict into 0/ and constant/domain.",
+        nullptr,
+        [](const ArgList& args) {
+            const auto caseDir = args.caseDir();
+            const GeneratedCase c = generateBlockParticles(caseDir);
+            std::cout << "Fluid particles    " << c.fluid.size() << " (dx " << c.scene.dx << " m; " << c.droppedNearWalls
+                      << " dropped within wallGap of a wall)\n"
+                      << "Boundary particles " << c.boundary.size() << " (dxc " << c.scene.dxc << " m) in "
+                      << c.patches.size() << " patch(es):";
+            for (const auto& p : c.patches) std::cout << " " << p;
+            std::cout << "\nDomain (" << c.scene.lower.x << " " << c.scene.lower.y << " " << c.scene.lower.z << ") .. ("
+                      << c.scene.upper.x << " " << c.scene.upper.y << " " << c.scene.upper.z << ")" << std::endl;
+            if (args.dryRun())
+            {
+                std::cout << "-dry-run: nothing written" << std::endl;
+                return 0;
+            }
+
+            io::StreamFormat format = io::StreamFormat::ascii;
+            int precision = 10;
+            const auto controlDict = caseDir / "system" / "controlDict";
+            if (std::filesystem::exists(controlDict))
+            {
+                const Dictionary cd = Dictionary::read(controlDict);
+                if (cd.getWordOrDefault("writeFormat", {"ascii", "binary"}, "ascii") == "binary")
+                    format = io::StreamFormat::binary;
+            }
+            const io::CloudMap clouds{{"fluid", fluidFields(c.fluid)}, {"boundary", boundaryFields(c.boundary)}};
+            io::writeTimeFolder(caseDir, "0", io::TimeInfo{0, 0, 0, 0}, clouds, format, precision);
+            io::writeFileAtomic(caseDir / "constant" / "domain", c.domainDictText());
+            io::VtkSeriesWriter(caseDir, 0).write(0, 0, clouds);
+            std::cout << "Wrote 0/lagrangian, constant/domain and VTK/" << args.caseName() << ".pvd" << std::endl;
+            return 0;
+        });
+}

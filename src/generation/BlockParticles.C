@@ -1,0 +1,210 @@
+#include "BlockParticles.H"
+
+#include "FluidBlock.H"
+#include "Wall.H"
+
+#include "CellGrid.H"
+#include "CellList.H"
+#include "dictionary/Dictionary.H"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+namespace sphFoam
+{
+namespace
+{
+const auto positive = [](double v) { return v > 0; };
+
+//- Canonical position of a wall particle: wrapped along periodic axes, the
+//  upper face of a period mapped onto its lower face.
+dvec canonical(dvec p, const CellGrid& grid, double tol)
+{
+    grid.wrap(p);
+    for (int a = 0; a < 3; ++a)
+        if (grid.periodic(a) && std::abs(p[a] - grid.upper()[a]) < tol) p[a] = grid.lower()[a];
+    return p;
+}
+}
+
+std::string GeneratedCase::domainDictText() const
+{
+    std::ostringstream os;
+    os.precision(12);
+    os << foamFileHeader("dictionary", "domain", "constant").toString()
+       << "// Written by blockParticles: read by sphFoam for the cell grid and periodicity.\n\n"
+       << "dimension       " << scene.dimension << ";\n"
+       << "dx              " << scene.dx << ";\n"
+       << "dxc             " << scene.dxc << ";\n"
+       << "lower           (" << scene.lower.x << " " << scene.lower.y << " " << scene.lower.z << ");\n"
+       << "upper           (" << scene.upper.x << " " << scene.upper.y << " " << scene.upper.z << ");\n"
+       << "periodic        (";
+    const char* axes[] = {"x", "y", "z"};
+    bool first = true;
+    for (int a = 0; a < 3; ++a)
+        if (scene.periodic[a]) { os << (first ? "" : " ") << axes[a]; first = false; }
+    os << ");\npatches         (";
+    for (std::size_t i = 0; i < patches.size(); ++i) os << (i ? " " : "") << patches[i];
+    os << ");\n";
+    return os.str();
+}
+
+GeneratedCase generateBlockParticles(const std::filesystem::path& caseDir)
+{
+    const auto dictPath = caseDir / "system" / "blockParticlesDict";
+    std::error_code ec;
+    if (!std::filesystem::exists(dictPath, ec)) throw FatalError("cannot find " + dictPath.string());
+    const Dictionary dict = Dictionary::read(dictPath);
+
+    GeneratedCase out;
+    SceneParameters& s = out.scene;
+    s.readTransport(caseDir);
+    s.dimension = dict.getCheck<int>("dimension", [](int v) { return v == 2 || v == 3; }, "2 or 3");
+    s.dx = dict.getCheck<double>("dx", positive, "a positive scalar (fluid particle spacing, m)");
+    s.dxc = dict.getCheck<double>("dxc", positive, "a positive scalar (boundary particle spacing, m)");
+    if (s.dxc > s.dx)
+        dict.fatal("dxc", "must not exceed dx (" + formatScalar(s.dx) + "): the wall would leak; the paper uses dxc = 0.4 dx");
+    const double wallGap = dict.found("wallGap")
+        ? dict.getCheck<double>("wallGap", [](double v) { return v >= 0; }, "a non-negative distance (m)") : s.dx;
+
+    // Walls
+    const Dictionary& wallsDict = dict.subDict("walls");
+    std::vector<Wall> walls;
+    for (const auto& e : wallsDict.entries())
+    {
+        if (!e.isDict()) wallsDict.fatalExpects(e.keyword(), "a wall sub-dictionary { type line; points (...); }");
+        walls.push_back(Wall::read(e.keyword(), e.dict(), s.dimension));
+        if (std::find(out.patches.begin(), out.patches.end(), walls.back().patch) == out.patches.end())
+            out.patches.push_back(walls.back().patch);
+    }
+    if (walls.empty()) dict.fatal("walls", "needs at least one wall");
+
+    // Fluid blocks
+    const Dictionary& fluidDict = dict.subDict("fluid");
+    std::vector<FluidBlock> blocks;
+    for (const auto& e : fluidDict.entries())
+    {
+        if (!e.isDict()) fluidDict.fatalExpects(e.keyword(), "a fluid block sub-dictionary { type box; min (..); max (..); }");
+        blocks.push_back(FluidBlock::read(e.keyword(), e.dict(), s.dimension));
+        for (std::size_t b = 0; b + 1 < blocks.size(); ++b)
+            if (blocks.back().overlaps(blocks[b], s.dimension))
+                fluidDict.fatal(e.keyword(), "overlaps fluid block '" + blocks[b].name + "'");
+    }
+    if (blocks.empty()) dict.fatal("fluid", "needs at least one fluid block");
+
+    // Wall particles and their extent
+    std::vector<dvec> wx;
+    std::vector<int> wpatch;
+    dvec wlo(1e300, 1e300, 1e300), whi(-1e300, -1e300, -1e300);
+    std::vector<std::vector<dvec>> wallPoints;
+    for (const auto& w : walls)
+    {
+        wallPoints.push_back(w.generate(s.dxc));
+        for (const auto& p : wallPoints.back())
+            for (int a = 0; a < 3; ++a) { wlo[a] = std::min(wlo[a], p[a]); whi[a] = std::max(whi[a], p[a]); }
+    }
+
+    // Domain: given, or the extent of walls and fluid with a margin of a few dx.
+    dvec lo = wlo, hi = whi;
+    for (const auto& b : blocks)
+        for (int a = 0; a < 3; ++a) { lo[a] = std::min(lo[a], b.min[a]); hi[a] = std::max(hi[a], b.max[a]); }
+    const double margin = 3 * s.dx;
+    for (int a = 0; a < 3; ++a) { lo[a] -= margin; hi[a] += margin; }
+    if (s.dimension == 2) lo.y = hi.y = 0;
+    if (const Dictionary* dd = dict.findDict("domain"))
+    {
+        lo = dd->getOrDefault<dvec>("lower", lo);
+        hi = dd->getOrDefault<dvec>("upper", hi);
+        for (const auto& a : dd->getOrDefault<std::vector<std::string>>("periodic", {}))
+        {
+            const int axis = a == "x" ? 0 : a == "y" ? 1 : a == "z" ? 2 : -1;
+            if (axis < 0 || (s.dimension == 2 && axis == 1)) dd->fatalExpects("periodic", "a list of axes among x, z (2-D) or x, y, z");
+            if (!dd->found("lower") || !dd->found("upper"))
+                dd->fatal("periodic", "needs 'lower' and 'upper': they set the period");
+            s.periodic[axis] = true;
+            const double period = hi[axis] - lo[axis];
+            if (std::abs(period / s.dx - std::round(period / s.dx)) > 1e-6)
+                dd->fatal("upper", "the period along " + a + " (" + formatScalar(period)
+                          + " m) must be a whole number of dx (" + formatScalar(s.dx) + ")");
+        }
+    }
+    s.lower = lo;
+    s.upper = hi;
+    const CellGrid grid(lo, hi, std::max(s.dx, wallGap) * 1.0001, s.dimension, s.periodic);
+
+    for (std::size_t w = 0; w < walls.size(); ++w)
+    {
+        const int patch = int(std::find(out.patches.begin(), out.patches.end(), walls[w].patch) - out.patches.begin());
+        for (const auto& p : wallPoints[w]) { wx.push_back(p); wpatch.push_back(patch); }
+    }
+    // One particle where walls meet (shared corners) or a wall meets its periodic
+    // image; the first wall's patch keeps it.
+    {
+        const double tol = 1e-3 * s.dxc;
+        std::set<std::tuple<long, long, long>> seen;
+        std::vector<dvec> kept;
+        std::vector<int> keptPatch;
+        for (std::size_t i = 0; i < wx.size(); ++i)
+        {
+            const dvec p = canonical(wx[i], grid, tol);
+            if (seen.insert(std::make_tuple(std::lround(p.x / tol), std::lround(p.y / tol), std::lround(p.z / tol))).second)
+            {
+                kept.push_back(p);
+                keptPatch.push_back(wpatch[i]);
+            }
+        }
+        wx.swap(kept);
+        wpatch.swap(keptPatch);
+    }
+    for (std::size_t i = 0; i < wx.size(); ++i)
+    {
+        Particle q;
+        q.x = wx[i];
+        q.patch = wpatch[i];
+        q.id = std::int64_t(i);
+        out.boundary.push_back(q);
+    }
+
+    // Fluid must lie inside the walls' extent along the axes they span.
+    for (const auto& b : blocks)
+        for (int a = 0; a < 3; ++a)
+        {
+            if (s.periodic[a] || (s.dimension == 2 && a == 1) || whi[a] - wlo[a] < s.dx) continue;
+            if (b.min[a] < wlo[a] - 1e-9 || b.max[a] > whi[a] + 1e-9)
+                b.dict->fatal("min", "puts fluid block '" + b.name + "' outside every wall along "
+                              + std::string(1, "xyz"[a]) + " (walls span " + formatScalar(wlo[a]) + " .. "
+                              + formatScalar(whi[a]) + ")");
+        }
+
+    // Fill the blocks, dropping particles too close to a wall.
+    CellList wallCells;
+    wallCells.build(out.boundary.x, grid);
+    for (const auto& b : blocks)
+    {
+        ParticleSet block("fluid");
+        b.fill(block, s);
+        const std::size_t before = out.fluid.size();
+        for (std::size_t i = 0; i < block.size(); ++i)
+        {
+            dvec xi = block.x[i];
+            grid.wrap(xi);
+            block.x[i] = xi;
+            bool nearWall = false;
+            wallCells.forEachNeighbour(xi, [&](int j, const dvec& shift) {
+                if (magSqr(xi - (out.boundary.x[j] + shift)) < wallGap * wallGap) nearWall = true;
+            });
+            if (nearWall) { ++out.droppedNearWalls; continue; }
+            Particle q = block.particle(i);
+            q.id = std::int64_t(out.fluid.size());
+            out.fluid.push_back(q);
+        }
+        if (out.fluid.size() == before)
+            b.dict->fatal("max", "fluid block '" + b.name + "' holds no particle (smaller than dx = "
+                          + formatScalar(s.dx) + " or entirely within wallGap of a wall)");
+    }
+    return out;
+}
+} // namespace sphFoam

@@ -1,0 +1,34 @@
+// The particle generator behind blockParticles: reads system/blockParticlesDict
+// (with constant/transportProperties and constant/g for the hydrostatic start)
+// and builds the fluid and boundary particle sets and constant/domain.
+//
+//   dimension 2;  dx 0.02;  dxc 0.008;
+//   wallGap 0.02;            // fluid particles closer than this to a wall are dropped (default dx)
+//   domain { lower (..); upper (..); periodic (x); }   // optional; needed for periodic axes
+//   fluid { column { type box; min (..); max (..); velocity (0 0 0); freeSurface 2; } }
+//   walls { tank { type line; points ((0 0 3) (0 0 0) (5 0 0) (5 0 3)); patch walls; } }
+#pragma once
+
+#include "ParticleSet.H"
+#include "solver/SceneParameters.H"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sphFoam
+{
+struct GeneratedCase
+{
+    SceneParameters scene;           //!< dimension, dx, dxc, domain, rho0/cs/gamma/g
+    std::vector<std::string> patches;
+    ParticleSet fluid{"fluid"}, boundary{"boundary"};
+    std::size_t droppedNearWalls = 0;
+
+    //- Text of constant/domain.
+    std::string domainDictText() const;
+};
+
+//- Generate from the case's dictionaries. Errors name file, line, keyword.
+GeneratedCase generateBlockParticles(const std::filesystem::path& caseDir);
+} // namespace sphFoam

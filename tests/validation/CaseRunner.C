@@ -1,0 +1,56 @@
+#include "CaseRunner.H"
+
+#include <cstdlib>
+#include <deque>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+namespace sphFoam::test
+{
+CaseRunner::CaseRunner(const std::string& tutorial, const std::string& scratchName)
+{
+    namespace fs = std::filesystem;
+    const fs::path src = fs::path(SPHFOAM_SOURCE_DIR) / "tutorials" / tutorial;
+    dir_ = fs::temp_directory_path() / ("sphFoam-validation-" + scratchName);
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    for (const char* sub : {"system", "constant"}) fs::copy(src / sub, dir_ / sub, fs::copy_options::recursive);
+}
+
+void CaseRunner::setEntry(const std::string& file, const std::string& keyword, const std::string& value) const
+{
+    const auto path = dir_ / file;
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::regex line("^(" + keyword + R"()\s+[^;\n]*;)", std::regex::multiline);
+    std::string text = ss.str();
+    if (!std::regex_search(text, line)) throw std::runtime_error(path.string() + ": no entry '" + keyword + "'");
+    text = std::regex_replace(text, line, "$1 " + value + ";");
+    std::ofstream(path) << text;
+}
+
+int CaseRunner::run(const std::string& app, const std::string& args) const
+{
+    const std::string cmd = std::string(SPHFOAM_BIN_DIR) + "/" + app + " -case '" + dir_.string() + "' " + args
+                          + " > '" + (dir_ / ("log." + app)).string() + "' 2>&1";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string CaseRunner::logTail(const std::string& app, int lines) const
+{
+    std::ifstream in(dir_ / ("log." + app));
+    std::deque<std::string> tail;
+    for (std::string l; std::getline(in, l);)
+    {
+        tail.push_back(l);
+        if (int(tail.size()) > lines) tail.pop_front();
+    }
+    std::string s;
+    for (const auto& l : tail) s += l + "\n";
+    return s;
+}
+} // namespace sphFoam::test

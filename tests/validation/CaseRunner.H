@@ -1,0 +1,33 @@
+// Runs a tutorial case end to end for the validation tests: copies it to a
+// scratch folder, edits dictionary entries, runs the installed applications
+// (blockParticles, sphFoam) and reads the results back through src/io.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sphFoam::test
+{
+class CaseRunner
+{
+public:
+    //- Copy tutorials/<tutorial> into a fresh scratch folder named after the test.
+    CaseRunner(const std::string& tutorial, const std::string& scratchName);
+
+    const std::filesystem::path& dir() const { return dir_; }
+
+    //- Replace the value of a top-level `keyword value;` line of a case file.
+    void setEntry(const std::string& file, const std::string& keyword, const std::string& value) const;
+
+    //- Run an installed application on the case; returns its exit code.
+    //  Output goes to log.<app>.
+    int run(const std::string& app, const std::string& args = "") const;
+
+    //- The last lines of log.<app> (for failure messages).
+    std::string logTail(const std::string& app, int lines = 20) const;
+
+private:
+    std::filesystem::path dir_;
+};
+} // namespace sphFoam::test
