@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <ostream>
 #include <random>
 #include <string>
 
@@ -25,6 +26,8 @@ struct Case
     const char* what;
     std::function<void(const Dictionary&)> use;   // empty: reading fails
 };
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.file; }
 
 const std::vector<Case>& cases()
 {
@@ -226,4 +229,25 @@ TEST(DictionaryErrors, GarbageNeverCrashes)
         }
     }
     EXPECT_GT(parsed, 10);
+}
+
+TEST(DictionaryErrors, ErrorsBeforeAnyKeyword)
+{
+    auto message = [](const std::string& text)
+    {
+        try
+        {
+            Dictionary::parse(text, "t");
+        }
+        catch (const FatalIOError& e)
+        {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(message("\n(1 2);"), "t:2: found '(' where a keyword was expected");
+    EXPECT_EQ(message("}"), "t:1: found an unmatched '}'");
+    EXPECT_EQ(message("\"abc"), "t:1: unclosed string: missing '\"' before the end of the line");
+    EXPECT_EQ(message("/* x"), "t:1: unclosed comment '/*' (no '*/' before the end of the file)");
+    EXPECT_EQ(message("3 4;"), "t:1: found number '3' where a keyword was expected (missing ';'?)");
 }

@@ -51,10 +51,11 @@ std::string shellQuote(const std::string& s)
     return q + "'";
 }
 
-// stdout of `foamDictionary -expand file`; false (and output with stderr) on failure
+// stdout of `foamDictionary -precision 17 -expand file` (full precision: no
+// reformatting of 0.0001612841353203498 to 0.000161284); false (and output with stderr) on failure
 bool expand(const std::string& exe, const std::string& file, std::string& out)
 {
-    const std::string cmd = "WM_PROJECT_DIR=/usr/share/openfoam " + shellQuote(exe) + " -expand " +
+    const std::string cmd = "WM_PROJECT_DIR=/usr/share/openfoam " + shellQuote(exe) + " -precision 17 -expand " +
                             shellQuote(file) + " 2>&1";
     FILE* p = ::popen(cmd.c_str(), "r");
     if (!p) return false;

@@ -17,6 +17,17 @@ char closerOf(const Token& open) { return open.text[0] == '(' ? ')' : (open.text
 bool isDirective(const Token& t) { return t.kind == Token::Kind::word && !t.text.empty() && t.text[0] == '#'; }
 bool isVariable(const Token& t) { return t.kind == Token::Kind::word && !t.text.empty() && t.text[0] == '$'; }
 std::string quote(const std::string& s) { return "'" + s + "'"; }
+
+// Error with the keyword it follows; reworded when there is no keyword yet.
+FatalIOError located(const std::string& file, int line, const std::string& keyword, const std::string& what)
+{
+    if (!keyword.empty()) return FatalIOError(file, line, keyword, what);
+    if (what.rfind("has an ", 0) == 0) return FatalIOError(file, line, "", what.substr(7));
+    if (what.rfind("has a ", 0) == 0) return FatalIOError(file, line, "", what.substr(6));
+    if (what.rfind("has ", 0) == 0) return FatalIOError(file, line, "", what.substr(4));
+    if (what.rfind("is followed by ", 0) == 0) return FatalIOError(file, line, "", "found " + what.substr(15));
+    return FatalIOError(file, line, "", what);
+}
 } // namespace
 
 DictionaryParser::DictionaryParser(TokenList tokens, std::string file, int depth)
@@ -32,7 +43,7 @@ void DictionaryParser::parseText(const std::string& text, const std::string& fil
 
 void DictionaryParser::checkLexError(const std::string& keyword) const
 {
-    if (list_.failed) throw FatalIOError(file_, list_.errorLine, keyword, list_.errorWhat);
+    if (list_.failed) throw located(file_, list_.errorLine, keyword, list_.errorWhat);
 }
 
 void DictionaryParser::parseBody(Dictionary& dict, const Token* open, const std::string& openKeyword,
@@ -59,13 +70,13 @@ void DictionaryParser::parseBody(Dictionary& dict, const Token* open, const std:
             if (t.isPunct('}'))
             {
                 if (open) return;
-                throw FatalIOError(t.file, t.line, last, "is followed by an unmatched '}'");
+                throw located(t.file, t.line, last, "is followed by an unmatched '}'");
             }
-            throw FatalIOError(t.file, t.line, last, "is followed by " + quote(t.text) + " where a keyword was expected"
+            throw located(t.file, t.line, last, "is followed by " + quote(t.text) + " where a keyword was expected"
                                + (isClose(t) ? " (unmatched)" : ""));
         }
         if (t.kind == Token::Kind::number)
-            throw FatalIOError(t.file, t.line, last, "is followed by number " + quote(t.text) +
+            throw located(t.file, t.line, last, "is followed by number " + quote(t.text) +
                                " where a keyword was expected (missing ';'?)");
         if (isDirective(t))
         {
