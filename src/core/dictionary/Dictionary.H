@@ -13,6 +13,8 @@
 // (plain "( )", counted "3(1 2 3)", uniform "3{0.5}"), DimensionSet "[0 1 -1 0 0 0 0]".
 // A scalar may be written OpenFOAM's dimensioned way: `nu [0 2 -1 0 0 0 0] 1e-6;`
 // or `nu nu [0 2 -1 0 0 0 0] 1e-6;`: the dimensions are skipped by get<double>.
+// A keyword written twice in one dictionary of one file is an error; entries
+// from #include or a `$dict` merge may be overridden (DictionaryParser.H).
 #pragma once
 
 #include "error/error.H"
