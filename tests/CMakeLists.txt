@@ -4,19 +4,27 @@
 include(GoogleTest)
 set(SPHFOAM_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+# sphfoam_test_dir(<dir> <libs...> [SERIAL]): SERIAL tests run one at a time
+# (whole solver runs, each using every core).
 function(sphfoam_test_dir dir)
+  set(libs ${ARGN})
+  set(serial FALSE)
+  if("SERIAL" IN_LIST libs)
+    list(REMOVE_ITEM libs SERIAL)
+    set(serial TRUE)
+  endif()
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.C)
   if(NOT sources)
     return()
   endif()
   add_executable(test_${dir} ${sources})
-  target_link_libraries(test_${dir} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_link_libraries(test_${dir} PRIVATE ${libs} GTest::gtest GTest::gtest_main)
   target_compile_definitions(test_${dir} PRIVATE
     SPHFOAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SPHFOAM_TEST_DATA="${SPHFOAM_TEST_DATA}"
     SPHFOAM_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
     SPHFOAM_BIN_DIR="${SPHFOAM_BIN_DIR}")
-  gtest_discover_tests(test_${dir} PROPERTIES LABELS ${dir} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(test_${dir} PROPERTIES LABELS ${dir} RUN_SERIAL ${serial} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 sphfoam_test_dir(core sphFoamCore)
@@ -26,5 +34,5 @@ sphfoam_test_dir(openfoam sphFoamCore)
 sphfoam_test_dir(sph sphFoamSolver)
 
 # Validation: whole tutorial runs through the installed applications (minutes).
-sphfoam_test_dir(validation sphFoamIO)
+sphfoam_test_dir(validation sphFoamIO SERIAL)
 add_dependencies(test_validation sphFoam blockParticles)

@@ -225,7 +225,7 @@ TEST(TimeName, GeneralFormat)
     EXPECT_EQ(timeName(2e-5), "2e-05");
     EXPECT_EQ(timeName(100), "100");
     EXPECT_EQ(timeName(0.1 + 0.2), "0.3");
-    EXPECT_EQ(timeName(1.23456789, 4), "1.235");
+    EXPECT_EQ(timeName(1.23456789, TimeFormat::general, 4), "1.235");
 }
 
 TEST(TimeName, ListTimeFoldersSortsNumerically)

@@ -3,6 +3,7 @@
 #include "error/error.H"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -22,27 +23,56 @@ std::string timeName(double t, TimeFormat format, int precision)
 
 namespace
 {
+//- A plain decimal number: [+-]digits[.digits][(e|E)[+-]digits] (no hex, inf, nan).
 bool readNumber(const std::string& s, double& v)
 {
-    if (s.empty()) return false;
-    char* end = nullptr;
-    v = std::strtod(s.c_str(), &end);
-    return end && *end == '\0' && std::isfinite(v);
+    std::size_t i = 0;
+    const std::size_t n = s.size();
+    if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+    std::size_t digits = 0;
+    while (i < n && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++digits;
+    if (i < n && s[i] == '.')
+    {
+        ++i;
+        while (i < n && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++digits;
+    }
+    if (digits == 0) return false;
+    if (i < n && (s[i] == 'e' || s[i] == 'E'))
+    {
+        ++i;
+        if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+        std::size_t expDigits = 0;
+        while (i < n && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++expDigits;
+        if (expDigits == 0) return false;
+    }
+    if (i != n) return false;
+    v = std::strtod(s.c_str(), nullptr);
+    return std::isfinite(v);
 }
+}
+
+bool isTimeName(const std::string& name, double& value)
+{
+    return !name.empty() && name[0] != '.' && readNumber(name, value);
 }
 
 std::vector<TimeDirectory> listTimeDirectories(const std::filesystem::path& caseDir)
 {
-    std::vector<TimeDirectory> times;
+    namespace fs = std::filesystem;
     std::error_code ec;
-    for (const auto& e : std::filesystem::directory_iterator(caseDir, ec))
+    fs::directory_iterator it(caseDir, ec);
+    if (ec || !fs::is_directory(caseDir))
+        throw FatalError("cannot list time folders of " + caseDir.string() + ": not a readable directory");
+    std::vector<TimeDirectory> times;
+    for (const auto& e : it)
     {
-        if (!e.is_directory()) continue;
-        const std::string name = e.path().filename().string();
-        double v;
-        if (readNumber(name, v)) times.push_back({v, name});
+        if (!e.is_directory(ec)) continue;
+        TimeDirectory t{0, e.path().filename().string()};
+        if (isTimeName(t.name, t.value)) times.push_back(t);
     }
-    std::sort(times.begin(), times.end(), [](const auto& a, const auto& b) { return a.value < b.value; });
+    std::sort(times.begin(), times.end(), [](const auto& a, const auto& b) {
+        return a.value < b.value || (a.value == b.value && a.name < b.name);
+    });
     return times;
 }
 

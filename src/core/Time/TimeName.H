@@ -18,7 +18,12 @@ struct TimeDirectory
     std::string name;
 };
 
-//- Folders of the case whose names read as numbers, sorted by value (foamListTimes).
+//- Does a folder name spell a time (a plain decimal number, not hidden)? Sets value.
+bool isTimeName(const std::string& name, double& value);
+
+//- Folders of the case whose names read as numbers, sorted by value (foamListTimes);
+//  constant, system, VTK and hidden temporaries are left out. FatalError when
+//  caseDir cannot be read.
 std::vector<TimeDirectory> listTimeDirectories(const std::filesystem::path& caseDir);
 
 //- -time selection: comma-separated values and ranges "a:b", ":b", "a:".

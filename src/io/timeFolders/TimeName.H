@@ -1,31 +1,21 @@
-// Time folder names: formatting a time as OpenFOAM names its folders, and
-// listing a case's time folders as foamListTimes does.
+// Time folder names and listing, for the io library's users: the one
+// implementation lives in core (Time/TimeName.H), which Time also uses.
 #pragma once
 
-#include <filesystem>
-#include <string>
-#include <vector>
+#include "Time/TimeName.H"
 
 namespace sphFoam
 {
 namespace io
 {
-//- Folder name of time t: general format with `precision` significant digits
-//  (OpenFOAM's timeName): 0 -> "0", 0.5 -> "0.5", 2e-05 -> "2e-05".
-std::string timeName(double t, int precision = 6);
+using TimeDir = sphFoam::TimeDirectory;
+using sphFoam::timeName;
 
-//- Does name spell a time (a finite decimal number, not hidden)? Sets value.
-bool isTimeName(const std::string& name, double& value);
+using sphFoam::isTimeName;
 
-struct TimeDir
+inline std::vector<TimeDir> listTimeFolders(const std::filesystem::path& caseDir)
 {
-    std::string name;  //!< folder name as on disk
-    double value = 0;  //!< its numeric value
-};
-
-//- Sub-folders of caseDir whose names are numbers, sorted by value (ties by
-//  name). constant, system, VTK, postProcessing, hidden temporaries are left out.
-//  An unreadable or missing caseDir gives FatalError.
-std::vector<TimeDir> listTimeFolders(const std::filesystem::path& caseDir);
+    return listTimeDirectories(caseDir);
+}
 } // namespace io
 } // namespace sphFoam
