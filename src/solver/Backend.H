@@ -24,7 +24,8 @@ public:
     virtual StepLimits evaluate() = 0;
     //- y0 <- y.
     virtual void saveState() = 0;
-    virtual void rk3Stage(double c0, double c1, double dt) = 0;
+    //- TVD-RK3 stage y <- (1 - c) y0 + c (y + dt F).
+    virtual void rk3Stage(double c, double dt) = 0;
     virtual void symplecticPredict(double dt) = 0;
     virtual void symplecticCorrect(double dt) = 0;
     virtual void verletStep(double dt, bool euler) = 0;

@@ -17,11 +17,11 @@ StepLimits TvdRK3Integrator::advance(Backend& b, const ChooseDt& chooseDt)
     b.saveState();
     StepLimits limits = b.evaluate();
     const double dt = chooseDt(limits);
-    b.rk3Stage(0.0, 1.0, dt);
+    b.rk3Stage(1.0, dt);
     limits.pairs += b.evaluate().pairs;
-    b.rk3Stage(0.75, 0.25, dt);
+    b.rk3Stage(0.25, dt);
     limits.pairs += b.evaluate().pairs;
-    b.rk3Stage(1.0 / 3.0, 2.0 / 3.0, dt);
+    b.rk3Stage(2.0 / 3.0, dt);
     return limits;
 }
 

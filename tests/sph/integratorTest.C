@@ -76,10 +76,10 @@ public:
     {
         for (std::size_t i = 0; i < p_.size(); ++i) { x0_[i] = x_[i]; v0_[i] = v_[i]; rho0_[i] = rho_[i]; }
     }
-    void rk3Stage(double c0, double c1, double dt) override
+    void rk3Stage(double c, double dt) override
     {
         for (std::size_t i = 0; i < p_.size(); ++i)
-            sphFoam::rk3Stage(x_[i], v_[i], rho_[i], x0_[i], v0_[i], rho0_[i], acc_[i], drho_[i], c0, c1, dt);
+            sphFoam::rk3Stage(x_[i], v_[i], rho_[i], x0_[i], v0_[i], rho0_[i], acc_[i], drho_[i], c, dt);
     }
     void symplecticPredict(double dt) override
     {
@@ -348,14 +348,10 @@ TEST(Integrators, restStateStaysAtRest)
 // what remains is rounding. Unbiased float rounding random-walks to ~1e-4
 // (measured with the stage weights made to sum to 1, rc0 = 1 - rc1: x 6.7e-5,
 // v 9.5e-5, rho 2.6e-5); the bound is 3e-4. The biased weights give 1.5e-3
-// (x, v) and 4e-3 (rho).
+// (x, v) and 4e-3 (rho): the bug this test caught, fixed by writing the stage as
+// y0 + c (y + dt F - y0).
 TEST(Integrators, rk3NoSecularDrift)
 {
-    if (!std::getenv("SPHFOAM_RUN_SKIPPED")) GTEST_SKIP() << "BUG in sph/integrators/ParticleUpdates.H rk3Stage (float builds): the stage "
-                    "weights are rounded separately, real(1./3) + real(2./3) = 1 + 2.98e-8, so every "
-                    "RK3 step scales v and rho by ~(1 + 3e-8): measured here +4e-3 on rho and +1.5e-3 "
-                    "on the velocity amplitude after 1e5 steps (against ~1e-5 with rc0 = 1 - rc1). "
-                    "Remove this skip once fixed (SPHFOAM_RUN_SKIPPED=1 runs it anyway).";
     std::vector<OdeParticle> p = particles();
     for (OdeParticle& q : p) q.k = 0.05;   // rho changes every step (no exact-representable rest)
     OdeBackend b(p);

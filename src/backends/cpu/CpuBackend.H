@@ -130,10 +130,10 @@ public:
         for (int i = 0; i < n; ++i) { x0_[i] = fluid_.x[i]; v0_[i] = fluid_.U[i]; rho0_[i] = fluid_.rho[i]; }
     }
 
-    void rk3Stage(double c0, double c1, double dt) override
+    void rk3Stage(double c, double dt) override
     {
         forEachFluid([&](int i) {
-            sphFoam::rk3Stage(fluid_.x[i], fluid_.U[i], fluid_.rho[i], x0_[i], v0_[i], rho0_[i], acc_[i], drho_[i], c0, c1, dt);
+            sphFoam::rk3Stage(fluid_.x[i], fluid_.U[i], fluid_.rho[i], x0_[i], v0_[i], rho0_[i], acc_[i], drho_[i], c, dt);
         });
     }
 

@@ -8,18 +8,17 @@
 
 namespace sphFoam
 {
-//- Shu-Osher TVD-RK3 stage: y <- c0 y0 + c1 (y + dt F(y)).
-//  Stages (c0, c1): (0, 1), (3/4, 1/4), (1/3, 2/3).
+//- Shu-Osher TVD-RK3 stage: y <- (1 - c) y0 + c (y + dt F(y)), written as
+//  y0 + c (y + dt F - y0) so that the two weights sum to one exactly in float
+//  (rounding 1/3 and 2/3 separately grew v and rho by 3e-8 a step).
+//  Stages c: 1, 1/4, 2/3.
 SPH_HD void rk3Stage(dvec& x, rvec& v, real& rho, const dvec& x0, const rvec& v0, real rho0,
-                     const rvec& a, real drho, double c0, double c1, double dt)
+                     const rvec& a, real drho, double c, double dt)
 {
-    const double c1dt = c1 * dt;
-    x.x = c0 * x0.x + c1 * x.x + c1dt * v.x;
-    x.y = c0 * x0.y + c1 * x.y + c1dt * v.y;
-    x.z = c0 * x0.z + c1 * x.z + c1dt * v.z;
-    const real rc0 = real(c0), rc1 = real(c1), rc1dt = real(c1dt);
-    v = rc0 * v0 + rc1 * v + rc1dt * a;
-    rho = rc0 * rho0 + rc1 * rho + rc1dt * drho;
+    x = x0 + (x + dvec(v) * dt - x0) * c;
+    const real rc = real(c), rdt = real(dt);
+    v = v0 + rc * (v + rdt * a - v0);
+    rho = rho0 + rc * (rho + rdt * drho - rho0);
 }
 
 //- Symplectic position-Verlet predictor (DualSPHysics' "symplectic"): half step from y0.

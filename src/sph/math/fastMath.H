@@ -18,7 +18,7 @@
 namespace sphFoam
 {
 //- exp(x) for x in [-88, 0]: the Gaussian kernel's exp(-q^2), q^2 <= 9.
-//  2^k * p(f) with a degree-6 polynomial; relative error < 2e-7 (float).
+//  2^k * p(f) with a degree-6 polynomial; relative error < 2.5e-7 (float; 2.47e-7 measured over [-87, 0]).
 //  In double builds std::exp keeps the reference exact.
 SPH_HD real expNegative(real x)
 {
