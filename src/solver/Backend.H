@@ -30,6 +30,10 @@ public:
     virtual void symplecticCorrect(double dt) = 0;
     virtual void verletStep(double dt, bool euler) = 0;
 
+    //- Multiply every fluid velocity (and the stored previous one) by factor:
+    //  the damped start-up of SceneParameters::relaxation.
+    virtual void scaleVelocity(double factor) = 0;
+
     //- Re-sort the fluid particles by cell (memory locality). Between steps only.
     virtual void reorder() = 0;
     //- Copy the fluid state (x, U, rho, p, and the rest) back into a ParticleSet.

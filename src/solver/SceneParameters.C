@@ -83,6 +83,14 @@ void SceneParameters::readSchemes(const Dictionary& s)
     if (s.found("reorderInterval"))
         reorderInterval = s.getCheck<int>("reorderInterval", [](int v) { return v > 0; }, "a positive integer");
 
+    if (const Dictionary* r = s.findDict("relaxation"))
+    {
+        relaxDuration = r->getCheck<double>("duration", nonNegative, "a non-negative time (s)");
+        relaxTimeScale = r->getCheck<double>("timeScale", positive, "a positive time scale (s)");
+    }
+    else if (s.found("relaxation"))
+        s.fatalExpects("relaxation", "a sub-dictionary { duration 1; timeScale 0.05; }");
+
     if (const Dictionary* v = s.findDict("viscosity"))
     {
         viscosity = v->getWordOrDefault("type", {"artificial"}, "artificial");

@@ -45,6 +45,10 @@ struct SceneParameters
     double CFL = 0.2;
     int verletEulerInterval = 40;
     int reorderInterval = 20;   //!< steps between re-sorting particles by cell
+    //- Damped start (dynamic relaxation): for t < relaxDuration velocities decay
+    //  as exp(-t/relaxTimeScale), so a case settles onto its Lennard-Jones walls
+    //  without the acoustic waves that WCSPH damps only over many seconds.
+    double relaxDuration = 0, relaxTimeScale = 0;
 
     // constant/transportProperties, constant/g
     double rho0 = 1000, cs = 0, gamma = 7;

@@ -50,6 +50,8 @@ void printScene(const SceneParameters& s, const Backend& b, const Integrator& in
               << "    viscosity " << s.viscosity << " alpha " << s.alpha << " beta " << s.beta
               << ", density diffusion " << s.densityDiffusion;
     if (s.densityDiffusion != "none") std::cout << " delta " << s.delta;
+    if (s.relaxDuration > 0)
+        std::cout << "\n    damped start: velocities relax over " << s.relaxTimeScale << " s until t = " << s.relaxDuration << " s";
     std::cout << "\n    rho0 " << s.rho0 << " cs " << s.cs << " gamma " << s.gamma << ", g (" << s.g.x << " "
               << s.g.y << " " << s.g.z << ")\n    periodic";
     const char* axes = "xyz";
@@ -135,6 +137,7 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory)
     {
         if (summary.steps > 0 && summary.steps % scene.reorderInterval == 0) backend->reorder();
         const StepLimits limits = integrator->advance(*backend, chooseDt);
+        if (time.value() < scene.relaxDuration) backend->scaleVelocity(std::exp(-time.deltaT() / scene.relaxTimeScale));
         ++time;
         ++summary.steps;
         summary.pairs += limits.pairs;

@@ -158,6 +158,14 @@ public:
         });
     }
 
+    void scaleVelocity(double factor) override
+    {
+        const real f = real(factor);
+        const int n = int(fluid_.size());
+        #pragma omp parallel for schedule(static)
+        for (int i = 0; i < n; ++i) { fluid_.U[i] *= f; v0_[i] *= f; }
+    }
+
     void reorder() override
     {
         fluidCells_.build(fluid_.x, grid_);
