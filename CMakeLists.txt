@@ -38,6 +38,9 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 # Hot loops: no libm calls per pair are wanted, but guards (NaN checks) must keep
 # working, so no -ffast-math: only the safe parts of it.
 set(SPHFOAM_HOT_FLAGS -O3 -fno-math-errno -fno-trapping-math)
+# Instruction set of the CPU back end's pair loops (AVX2 + FMA: every x86 server
+# of the last decade, the CI machine and the GPU hosts included).
+set(SPHFOAM_CPU_ARCH "x86-64-v3" CACHE STRING "-march for the CPU back end")
 
 set(SPHFOAM_BIN_DIR ${CMAKE_SOURCE_DIR}/platforms/bin)
 set(SPHFOAM_LIB_DIR ${CMAKE_SOURCE_DIR}/platforms/lib)

@@ -65,6 +65,7 @@ FluidPoint point(rvec v, double rho, double m)
     p.v = v;
     p.rho = real(rho);
     p.m = real(m);
+    p.V = real(m / rho);
     const double cs = 20, rho0 = 1000;
     const double pres = cs * cs * rho0 / 7 * (std::pow(rho / rho0, 7) - 1);
     p.P = real(pres / (rho * rho));

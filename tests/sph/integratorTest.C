@@ -97,6 +97,7 @@ public:
             sphFoam::verletStep(x_[i], v_[i], rho_[i], x0_[i], v0_[i], rho0_[i], acc_[i], drho_[i], dt, euler);
     }
 
+    void scaleVelocity(double f) override { for (auto& v : v_) v *= real(f); }
     void reorder() override {}
     void download(ParticleSet&) override {}
     std::size_t countOutside() const override { return 0; }

@@ -66,7 +66,8 @@ public:
             const real rho = fluid_.rho[i];
             const real p = eos_.pressure(rho);
             fluid_.p[i] = p;
-            points_[i] = FluidPoint{fluid_.U[i], rho, p / (rho * rho), eos_.soundSpeed(rho), fluid_.mass[i]};
+            const real m = fluid_.mass[i];
+            points_[i] = FluidPoint{fluid_.U[i], rho, p / (rho * rho), eos_.soundSpeed(rho), m, m / rho};
         }
 
         StepLimits limits;

@@ -21,6 +21,7 @@ struct NoDensityDiffusion
 {
     static constexpr bool enabled = false;
     static constexpr const char* name = "none";
+    SPH_HD real rate(real, real, real, const rvec&, real) const { return 0; }
     SPH_HD real rate(real, real, real, const rvec&, real, real) const { return 0; }
 };
 
@@ -33,9 +34,13 @@ struct DensityDiffusionMolteniColagrossi2009
     DensityDiffusionMolteniColagrossi2009(double delta, double h, double cs)
         : coeff(real(2 * delta * h * cs)), eta2(real(0.01 * h * h)) {}
 
+    SPH_HD real rate(real rhoA, real rhoB, real VB, const rvec&, real G) const
+    {
+        return coeff * (rhoA - rhoB) * G * VB;
+    }
     SPH_HD real rate(real rhoA, real rhoB, real mB, const rvec& r, real r2, real F) const
     {
-        return coeff * (rhoA - rhoB) * (F * r2) / (r2 + eta2) * mB / rhoB;
+        return rate(rhoA, rhoB, mB / rhoB, r, F * r2 / (r2 + eta2));
     }
 };
 
@@ -51,10 +56,14 @@ struct DensityDiffusionFourtakas2019
           gScaled(real(rho0 * g.x / (cs * cs)), real(rho0 * g.y / (cs * cs)), real(rho0 * g.z / (cs * cs)))
     {}
 
-    SPH_HD real rate(real rhoA, real rhoB, real mB, const rvec& r, real r2, real F) const
+    SPH_HD real rate(real rhoA, real rhoB, real VB, const rvec& r, real G) const
     {
         const real dynamic = (rhoA - rhoB) - dot(gScaled, r);
-        return coeff * dynamic * (F * r2) / (r2 + eta2) * mB / rhoB;
+        return coeff * dynamic * G * VB;
+    }
+    SPH_HD real rate(real rhoA, real rhoB, real mB, const rvec& r, real r2, real F) const
+    {
+        return rate(rhoA, rhoB, mB / rhoB, r, F * r2 / (r2 + eta2));
     }
 };
 } // namespace sphFoam

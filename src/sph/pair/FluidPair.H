@@ -6,7 +6,9 @@
 // Equations (physics.md):
 //   (1) d rho_A/dt = sum_B m_B v_AB . grad_A W_AB   (+ density diffusion)
 //   (2) dv_A/dt    = -sum_B m_B (P_A + P_B + Pi_AB) grad_A W_AB,  P = p/rho^2
-// Per-particle values (P, c) are precomputed once per force evaluation.
+// Per-particle values (P, c, V) are precomputed once per force evaluation, and
+// the pair costs one division: 1/((r^2 + eta^2)(rhoA + rhoB)) gives both the
+// viscosity's and the diffusion's denominators.
 #pragma once
 
 #include "primitives/Vec3.H"
@@ -18,6 +20,7 @@ struct FluidPoint
 {
     rvec v;
     real rho, P, c, m;
+    real V;   //!< m/rho
 };
 
 //- Per-particle accumulators of one force evaluation.
@@ -42,13 +45,18 @@ struct FluidPair
         const real F = kernel.gradFactor(r2);
         const rvec vAB = A.v - B.v;
         const real vr = dot(vAB, r);
-        const real Pi = viscosity.Pi(vr, r2, A.c, B.c, A.rho, B.rho);
+        const real r2eta = r2 + viscosity.eta2;
+        const real rhoSum = A.rho + B.rho;
+        const real inv = real(1) / (r2eta * rhoSum);
+        const real invR2eta = inv * rhoSum;
+        const real mu = viscosity.muFromInverse(vr, invR2eta);
+        const real Pi = viscosity.PiFromMu(mu, A.c + B.c, inv * r2eta);
         const real s = -B.m * (A.P + B.P + Pi) * F;
         out.acc += s * r;
         out.drho += B.m * vr * F;
-        if constexpr (Diffusion::enabled) out.drho += diffusion.rate(A.rho, B.rho, B.m, r, r2, F);
-        const real mu = viscosity.mu(vr < 0 ? -vr : vr, r2);
-        out.muMax = mu > out.muMax ? mu : out.muMax;
+        if constexpr (Diffusion::enabled) out.drho += diffusion.rate(A.rho, B.rho, B.V, r, F * r2 * invR2eta);
+        const real muAbs = mu < 0 ? -mu : mu;
+        out.muMax = muAbs > out.muMax ? muAbs : out.muMax;
         ++out.pairs;
     }
 };

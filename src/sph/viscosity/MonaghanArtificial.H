@@ -17,14 +17,22 @@ struct MonaghanArtificialViscosity
         : alpha(real(alpha_)), beta(real(beta_)), h(real(h_)), eta2(real(0.01 * h_ * h_))
     {}
 
-    //- mu_AB (also used by the time-step limit).
+    //- mu_AB from v.r and 1/(r^2 + eta^2) (also the time-step limit's term).
     SPH_HD real mu(real vr, real r2) const { return h * vr / (r2 + eta2); }
+    SPH_HD real muFromInverse(real vr, real invR2eta) const { return h * vr * invR2eta; }
 
+    //- Pi_AB from mu_AB (<0: approaching), cA + cB and 1/(rhoA + rhoB):
+    //  (-alpha cbar mu + beta mu^2)/rhobar = (-alpha (cA+cB) mu + 2 beta mu^2)/(rhoA+rhoB).
+    //  The pair loop calls this form: its divisions are shared with other terms.
+    SPH_HD real PiFromMu(real muAB, real cSum, real invRhoSum) const
+    {
+        return muAB < 0 ? (-alpha * cSum * muAB + real(2) * beta * muAB * muAB) * invRhoSum : real(0);
+    }
+
+    //- Pi_AB in the equation's own variables (Eqs. 3-4).
     SPH_HD real Pi(real vr, real r2, real cA, real cB, real rhoA, real rhoB) const
     {
-        if (vr >= 0) return 0;
-        const real m = mu(vr, r2);
-        return (-alpha * real(0.5) * (cA + cB) * m + beta * m * m) / (real(0.5) * (rhoA + rhoB));
+        return PiFromMu(mu(vr, r2), cA + cB, real(1) / (rhoA + rhoB));
     }
 };
 } // namespace sphFoam
