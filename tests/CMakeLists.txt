@@ -36,3 +36,6 @@ sphfoam_test_dir(sph sphFoamSolver)
 # Validation: whole tutorial runs through the installed applications (minutes).
 sphfoam_test_dir(validation sphFoamIO SERIAL)
 add_dependencies(test_validation sphFoam blockParticles)
+sphfoam_test_dir(cpuBackend sphFoamCpu)
+sphfoam_test_dir(openChannel sphFoamOpenChannel)
+add_dependencies(test_openChannel channelDesign)

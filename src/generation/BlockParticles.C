@@ -68,7 +68,7 @@ GeneratedCase generateBlockParticles(const std::filesystem::path& caseDir)
     if (s.dxc > s.dx)
         dict.fatal("dxc", "must not exceed dx (" + formatScalar(s.dx) + "): the wall would leak; the paper uses dxc = 0.4 dx");
     const double wallGap = dict.found("wallGap")
-        ? dict.getCheck<double>("wallGap", [](double v) { return v >= 0; }, "a non-negative distance (m)") : s.dx;
+        ? dict.getCheck<double>("wallGap", [](double v) { return v >= 0; }, "a non-negative distance (m)") : 0.5 * s.dx;
 
     // Walls
     const Dictionary& wallsDict = dict.subDict("walls");

@@ -3,7 +3,7 @@
 // and builds the fluid and boundary particle sets and constant/domain.
 //
 //   dimension 2;  dx 0.02;  dxc 0.008;
-//   wallGap 0.02;            // fluid particles closer than this to a wall are dropped (default dx)
+//   wallGap 0.01;            // fluid particles closer than this to a wall are dropped (default dx/2)
 //   domain { lower (..); upper (..); periodic (x); }   // optional; needed for periodic axes
 //   fluid { column { type box; min (..); max (..); velocity (0 0 0); freeSurface 2; } }
 //   walls { tank { type line; points ((0 0 3) (0 0 0) (5 0 0) (5 0 3)); patch walls; } }

@@ -57,6 +57,13 @@ int SceneParameters::patchIndex(const std::string& name) const
     return -1;
 }
 
+bool SceneParameters::anyFriction() const
+{
+    for (const auto& p : patches)
+        if (p.friction) return true;
+    return false;
+}
+
 dvec readGravity(const std::filesystem::path& caseDir)
 {
     const Dictionary d = readRequired(caseDir / "constant" / "g");
@@ -125,6 +132,18 @@ void SceneParameters::readBoundaries(const Dictionary& b)
         patch.p2 = p.found("p2") ? p.getCheck<int>("p2", [](int v) { return v > 0; }, "a positive integer exponent") : 2;
         if (patch.p1 <= patch.p2) p.fatalExpects("p1", "an exponent larger than p2 (repulsion)");
         patch.r0 = p.found("r0") ? p.getCheck<double>("r0", positive, "a positive range (m)") : dx;
+        if (const Dictionary* f = p.findDict("friction"))
+        {
+            patch.friction = true;
+            if (f->found("n") || f->found("ks"))
+                f->fatal(f->found("n") ? "n" : "ks",
+                         "needs the channel design (run channelDesign and give 'Crough $Crough;'): "
+                         "a target roughness is not yet turned into C_rough here");
+            patch.Crough = f->getCheck<double>("Crough", nonNegative, "a non-negative roughness coefficient C_rough (Eq. 9)");
+            patch.frictionRange = f->getWordOrDefault("range", {"lennardJones", "kernel"}, "lennardJones");
+        }
+        else if (p.found("friction"))
+            p.fatalExpects("friction", "a sub-dictionary { Crough 0.004; }");
         patches.push_back(patch);
     }
 }

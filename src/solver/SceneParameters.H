@@ -24,6 +24,11 @@ struct BoundaryPatch
     std::string type = "lennardJones";
     double d0 = 10, r0 = 0;
     int p1 = 4, p2 = 2;
+
+    // Boundary Friction Force (physics.md Eq. 9): friction { Crough 0.004; range lennardJones; }
+    bool friction = false;
+    double Crough = 0;
+    std::string frictionRange = "lennardJones";   //!< lennardJones (within r0) | kernel (within the support)
 };
 
 struct SceneParameters
@@ -63,6 +68,7 @@ struct SceneParameters
     //- Interaction radius for the cell grid: max(support, largest r0).
     double interactionRadius() const;
     int patchIndex(const std::string& name) const;   //!< -1 when absent
+    bool anyFriction() const;
 
     static const std::vector<std::string>& kernels();
     static const std::vector<std::string>& integrators();

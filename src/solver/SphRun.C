@@ -100,7 +100,8 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory)
 
     const io::StreamFormat format = time.binary() ? io::StreamFormat::binary : io::StreamFormat::ascii;
     io::VtkSeriesWriter vtk(caseDir, time.value());
-    bool boundaryVtkWritten = false;
+    // The static boundary goes into VTK once: blockParticles (or an earlier run) may have written it.
+    bool boundaryVtkWritten = std::filesystem::exists(vtk.pvdFile("boundary"));
 
     auto write = [&]() {
         ParticleSet out;

@@ -29,8 +29,9 @@ class CpuBackend final : public Backend
 public:
     using Pair = FluidPair<Kernel, MonaghanArtificialViscosity, Diffusion>;
 
-    CpuBackend(const SceneParameters& scene, const Pair& pair, ParticleSet fluid, const ParticleSet& boundary)
-        : scene_(scene), pair_(pair), eos_(scene.rho0, scene.cs, scene.gamma), fluid_(std::move(fluid)),
+    CpuBackend(const SceneParameters& scene, const Pair& pair, const Friction& friction, ParticleSet fluid,
+               const ParticleSet& boundary)
+        : scene_(scene), pair_(pair), friction_(friction), eos_(scene.rho0, scene.cs, scene.gamma), fluid_(std::move(fluid)),
           g_(real(scene.g.x), real(scene.g.y), real(scene.g.z))
     {
         grid_ = CellGrid(scene.lower, scene.upper, scene.interactionRadius(), scene.dimension, scene.periodic);
@@ -97,6 +98,7 @@ public:
                 });
 
                 rvec acc = rates.acc + g_;
+                unsigned touched = 0;   // friction patches this particle interacts with
                 boundaryCells_.forEachNeighbourRange(xi, [&](int begin, int end, const dvec& shift)
                 {
                     const dvec xs = xi - shift;
@@ -105,9 +107,14 @@ public:
                         const int j = bsorted[k];
                         const rvec r(xs - boundaryX_[j]);
                         const real r2 = magSqr(r);
-                        if (r2 < ljRange2_) acc += lj_[boundaryPatch_[j]].factor(r2) * r;
+                        const int patch = boundaryPatch_[j];
+                        if (r2 < ljRange2_) acc += lj_[patch].factor(r2) * r;
+                        if constexpr (Friction::enabled)
+                            if (friction_.touches(patch, r2)) touched |= 1u << patch;
                     }
                 });
+                if constexpr (Friction::enabled)
+                    if (touched) acc += friction_.acceleration(A.v, touched);
 
                 acc_[i] = acc;
                 drho_[i] = rates.drho;
@@ -190,6 +197,8 @@ public:
 
 private:
     //- Apply an update rule to every fluid particle, then wrap periodic positions.
+    //  The stored start-of-step position moves with its particle: the RK3 stages
+    //  combine x and x0, which must stay on the same side of the periodic seam.
     template<class F>
     void forEachFluid(F&& f)
     {
@@ -198,7 +207,9 @@ private:
         for (int i = 0; i < n; ++i)
         {
             f(i);
+            const dvec before = fluid_.x[i];
             grid_.wrap(fluid_.x[i]);
+            x0_[i] += fluid_.x[i] - before;
         }
     }
 
@@ -212,6 +223,7 @@ private:
 
     SceneParameters scene_;
     Pair pair_;
+    Friction friction_;
     TaitEquationOfState eos_;
     ParticleSet fluid_;
     rvec g_;

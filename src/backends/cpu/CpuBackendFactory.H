@@ -2,7 +2,8 @@
 //
 // Instantiated (CpuBackend2D.C, CpuBackend3D.C): dimension {2, 3} x kernel
 // {gaussian, wendlandC2, cubicSpline} x density diffusion {none,
-// molteniColagrossi, fourtakas}, viscosity artificial, friction none.
+// molteniColagrossi, fourtakas} x friction {none, boundaryFrictionForce},
+// viscosity artificial: 36 instantiations.
 // Periodic axes are not a template parameter: the periodic shift is fixed per
 // visited cell range (CellList), so nothing per pair depends on it.
 #pragma once

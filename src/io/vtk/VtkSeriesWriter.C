@@ -70,7 +70,7 @@ void VtkSeriesWriter::write(double time, long index, const CloudMap& clouds)
             {
                 for (const PvdEntry& e : readPvd(pvd))
                 {
-                    if (e.time < startTime_ && !sameTime(e.time, startTime_)) kept.push_back(e);
+                    if (e.time < startTime_ || sameTime(e.time, startTime_)) kept.push_back(e);
                 }
             }
             it = series_.emplace(cloud, std::move(kept)).first;

@@ -11,7 +11,8 @@
 // written once: ParaView then shows it at every time).
 //
 // Restart: the first time a cloud is written, its existing .pvd is read and
-// the entries with time < startTime are kept; later ones are dropped (they are
+// the entries with time <= startTime are kept (the start time's own entry too:
+// blockParticles writes time 0 and the run does not rewrite it); later ones are dropped (they are
 // rewritten by the restarted run). A write at a time already listed replaces
 // that entry.
 #pragma once

@@ -1,0 +1,62 @@
+#include "Calibration.H"
+
+#include "Ce.H"
+
+#include "dictionary/Dictionary.H"
+#include "error/error.H"
+
+#include <cstdlib>
+
+namespace sphFoam
+{
+namespace openChannel
+{
+const std::vector<std::string>& calibrationNames()
+{
+    static const std::vector<std::string> names{"sphFoam", "paper"};
+    return names;
+}
+
+Calibration paperCalibration()
+{
+    Calibration c;
+    c.name = "paper";
+    c.source = "the paper's SPHERIMENTAL values (Ce = Table 1 mean, Eq. 24; Calpha law Eq. 29)";
+    c.Ce = CePaper;
+    c.calpha = CalphaLaw{550, 2.5};
+    return c;
+}
+
+Calibration readCalibration(const std::filesystem::path& file)
+{
+    const Dictionary d = Dictionary::read(file);
+    const auto positive = [](double v) { return v > 0; };
+    Calibration c;
+    c.name = "sphFoam";
+    c.file = file.string();
+    c.Ce = d.getCheck<double>("Ce", positive, "a positive scalar");
+    c.calpha.slope = d.getCheck<double>("CalphaSlope", positive, "a positive scalar");
+    c.calpha.intercept = d.getCheck<double>("CalphaIntercept", [](double v) { return v >= 0; },
+                                            "a non-negative scalar");
+    c.source = d.getOrDefault<std::string>("source", "not stated");
+    return c;
+}
+
+std::filesystem::path defaultCalibrationFile()
+{
+    if (const char* dir = std::getenv("SPHFOAM_PROJECT_DIR"))
+    {
+        const std::filesystem::path p = std::filesystem::path(dir) / "etc" / "openChannel" / "calibration";
+        if (std::filesystem::exists(p)) return p;
+    }
+    return std::filesystem::path(SPHFOAM_OPENCHANNEL_ETC_DIR) / "calibration";
+}
+
+Calibration calibrationByName(const std::string& name, const std::filesystem::path& file)
+{
+    if (name == "paper") return paperCalibration();
+    if (name == "sphFoam") return readCalibration(file.empty() ? defaultCalibrationFile() : file);
+    throw FatalError("unknown calibration '" + name + "' (valid: sphFoam paper)");
+}
+} // namespace openChannel
+} // namespace sphFoam

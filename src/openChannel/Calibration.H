@@ -1,0 +1,44 @@
+// The calibration a design uses: Ce (Eq. 24) and the Cα(α) law (Eq. 29).
+//
+//   paper    the paper's SPHERIMENTAL values, built in: Ce = 1.74, Cα = 550 α + 2.5
+//   sphFoam  this solver's own, read from etc/openChannel/calibration (an OpenFOAM
+//            dictionary with Ce, CalphaSlope, CalphaIntercept and an optional
+//            `source` string), which the calibration tutorial regenerates.
+#pragma once
+
+#include "Calpha.H"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sphFoam
+{
+namespace openChannel
+{
+struct Calibration
+{
+    std::string name;      //!< "paper" or "sphFoam"
+    std::string file;      //!< file read (sphFoam), empty for the built-in one
+    std::string source;    //!< where the values come from, for the printout
+    double Ce = 1.74;      //!< d_e / dx (Eq. 24)
+    CalphaLaw calpha;      //!< Eq. 29 coefficients
+};
+
+//- "paper", "sphFoam" (the default).
+const std::vector<std::string>& calibrationNames();
+
+//- The paper's values (Eq. 24 mean Ce, Eq. 29).
+Calibration paperCalibration();
+
+//- Read a calibration dictionary (FatalIOError naming file:line on a bad value).
+Calibration readCalibration(const std::filesystem::path& file);
+
+//- The shipped calibration file: $SPHFOAM_PROJECT_DIR/etc/openChannel/calibration
+//  when that variable is set and the file exists, else the source tree's copy.
+std::filesystem::path defaultCalibrationFile();
+
+//- By name; sphFoam reads file (defaultCalibrationFile() when empty).
+Calibration calibrationByName(const std::string& name, const std::filesystem::path& file = {});
+} // namespace openChannel
+} // namespace sphFoam

@@ -1,0 +1,14 @@
+// Ce: the effective distance of the friction stress in particle spacings (physics.md Eq. 24).
+#pragma once
+
+namespace sphFoam
+{
+namespace openChannel
+{
+// Eq. 24: Ce ≈ 1.74, the mean over the paper's Table 1 (SPHERIMENTAL's value)
+constexpr double CePaper = 1.74;
+
+// Eq. 24 inverted: Ce = d_e / dx
+inline double CeFromDe(double de, double dx) { return de / dx; }
+} // namespace openChannel
+} // namespace sphFoam

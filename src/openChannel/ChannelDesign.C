@@ -1,0 +1,196 @@
+#include "ChannelDesign.H"
+
+#include "Calpha.H"
+#include "Crough.H"
+#include "Da.H"
+#include "DesignError.H"
+#include "bracketedRoot.H"
+#include "de.H"
+#include "logLaw.H"
+#include "manning.H"
+#include "openChannelConstants.H"
+#include "velocityProfile.H"
+#include "vstar.H"
+
+#include "dictionary/Dictionary.H"
+
+#include <cmath>
+
+namespace sphFoam
+{
+namespace openChannel
+{
+namespace
+{
+std::string fmt(double v) { return formatScalar(v, 4); }
+
+void requirePositive(const char* keyword, double v)
+{
+    if (!(v > 0) || !std::isfinite(v)) throw DesignError(keyword, "must be positive, got " + fmt(v));
+}
+
+// Step 1 (Eqs. 10, 11, 15): normal depth and the roughness in the other form.
+void hydraulics(const DesignInputs& in, ChannelDesign& d)
+{
+    const Section s{in.width};
+    if (in.n)
+    {
+        d.n = *in.n;
+        d.H = normalDepth(s, in.q, in.S0, d.n);
+        d.Rh = hydraulicRadius(s, d.H);
+        d.ks = ksFromN(in.roughnessLaw, d.n, d.Rh);
+    }
+    else
+    {
+        d.ks = *in.ks;
+        if (in.roughnessLaw == RoughnessLaw::strickler)
+        {
+            // Eq. 15 (strickler) does not depend on the depth.
+            d.n = nFromKsStrickler(d.ks);
+            d.H = normalDepth(s, in.q, in.S0, d.n);
+            d.Rh = hydraulicRadius(s, d.H);
+        }
+        else
+        {
+            // Eq. 15 (logLaw) depends on R_h: solve q = H (v*/κ) ln(11 R_h/ks)
+            // (Eqs. 10, 13; the same as Manning with that n). q(H) is negative
+            // while 11 R_h < ks and rises through q once above.
+            const auto f = [&](double H) {
+                const double Rh = hydraulicRadius(s, H);
+                return H * logLawMeanVelocity(vstar(Rh, in.S0), Rh, d.ks) - in.q;
+            };
+            d.H = increasingRoot(f, normalDepthWide(in.q, in.S0, nFromKsStrickler(d.ks)),
+                                 "the normal depth (log law, Eq. 13)");
+            d.Rh = hydraulicRadius(s, d.H);
+            d.n = nFromKsLogLaw(d.ks, d.Rh);
+        }
+    }
+    d.vstar = vstar(d.Rh, in.S0);
+    d.V = in.q / d.H;
+    d.Fr = froude(d.V, d.H);
+}
+
+// Step 2 (Eqs. 18, 29, 30): Cα, Da, dx and α.
+void discretisation(const DesignInputs& in, ChannelDesign& d)
+{
+    const CalphaLaw& law = in.calibration.calpha;
+    if (in.alpha && *in.alpha < 0) throw DesignError("alpha", "must be non-negative, got " + fmt(*in.alpha));
+    if (in.dx) requirePositive("dx", *in.dx);
+
+    if (in.dx && !in.alpha)
+    {
+        // Given dx: Da = dx/H (Eq. 18), Cα = κ/Da (Eq. 30), α from Eq. 29.
+        d.dx = *in.dx;
+        d.Da = Da(d.dx, d.H);
+        d.Calpha = kappa / d.Da;
+        d.alpha = alphaFromCalpha(law, d.Calpha);
+        if (d.alpha < 0)
+        {
+            throw DesignError("dx",
+                "gives Da = dx/H = " + fmt(d.Da) + " (H = " + fmt(d.H) + " m), so the similarity criterion "
+                "Calpha Da = kappa (Eq. 30) needs Calpha = " + fmt(d.Calpha) + " < " + fmt(law.intercept) +
+                ", i.e. alpha = " + fmt(d.alpha) + " < 0 (Eq. 29): dx must be at most kappa H / " +
+                fmt(law.intercept) + " = " + fmt(kappa * d.H / law.intercept) + " m");
+        }
+        d.mode = "dx given: alpha from the similarity criterion (Eq. 30)";
+    }
+    else
+    {
+        d.alpha = in.alpha ? *in.alpha : defaultAlpha;
+        d.Calpha = Calpha(law, d.alpha);
+        if (in.dx)
+        {
+            // Both given: off the criterion in general; Eq. 28 still gives a.
+            d.dx = *in.dx;
+            d.Da = Da(d.dx, d.H);
+            d.mode = "alpha and dx given: no similarity criterion applied";
+        }
+        else
+        {
+            d.Da = DaOnCriterion(d.Calpha);
+            d.dx = dxFromDa(d.Da, d.H);
+            d.mode = std::string(in.alpha ? "alpha given" : "alpha = 0.01 (default)") +
+                     ": dx from the similarity criterion (Eq. 30)";
+        }
+    }
+    d.dxc = dxcOverDx * d.dx;
+    d.similarity = similarityRatio(d.Calpha, d.Da);
+    d.onCriterion = std::abs(d.similarity - 1) < 1e-9;
+}
+} // namespace
+
+ChannelDesign designChannel(const DesignInputs& in)
+{
+    requirePositive("q", in.q);
+    requirePositive("S0", in.S0);
+    if (in.n && in.ks) throw DesignError("ks", "and n are both given: give one (the other follows from Eq. 15)");
+    if (!in.n && !in.ks) throw DesignError("n", "or ks is required: the bed roughness");
+    if (in.n) requirePositive("n", *in.n);
+    if (in.ks) requirePositive("ks", *in.ks);
+    if (in.width != 0) requirePositive("width", in.width);
+    if (in.Ce) requirePositive("Ce", *in.Ce);
+    if (in.run.length != 0) requirePositive("length", in.run.length);
+    requirePositive("CFL", in.run.CFL);
+    requirePositive("hdx", in.run.hdx);
+    requirePositive("csFactor", in.run.csFactor);
+    requirePositive("settlingDiffusionTimes", in.run.settlingDiffusionTimes);
+
+    ChannelDesign d;
+    d.inputs = in;
+    const char* roughnessKeyword = in.n ? "n" : "ks";
+
+    hydraulics(in, d);
+    if (!(d.ks > 0) || !(d.ks < d.H))
+        throw DesignError(roughnessKeyword, "gives ks = " + fmt(d.ks) + " m, not below the depth H = " +
+                                                fmt(d.H) + " m: no logarithmic profile");
+    discretisation(in, d);
+
+    // Step 3 (Eqs. 28, 22): a = v* / (Cα Da) (= v*/κ on the criterion), b.
+    d.aOverVstar = aOverVstar(d.Calpha, d.Da);
+    d.a = d.aOverVstar * d.vstar;
+    d.b = profileIntercept(d.V, d.a, d.H, d.ks);
+
+    // Step 4 (Eqs. 24, 25): d_e = Ce dx, C_rough.
+    d.Ce = in.Ce ? *in.Ce : in.calibration.Ce;
+    d.de = effectiveDistance(d.Ce, d.dx);
+    if (!(d.de < d.H))
+    {
+        throw DesignError(in.Ce ? "Ce" : "dx",
+            "gives the effective distance d_e = Ce dx = " + fmt(d.de) + " m, not below the depth H = " +
+            fmt(d.H) + " m: Eq. 25 needs d_e < H (a finer dx)");
+    }
+    const double vde = profileVelocity(d.de, d.a, d.b, d.ks);
+    if (!(vde > 0))
+    {
+        throw DesignError(roughnessKeyword,
+            "gives a fitted profile a ln(z/ks) + b (Eq. 19) of " + fmt(vde) + " m/s at d_e = " + fmt(d.de) +
+            " m (ks = " + fmt(d.ks) + " m): Eq. 25 needs it positive");
+    }
+    d.Crough = Crough(in.S0, d.H, d.de, d.a, d.b, d.ks);
+
+    d.run = estimateRun(in.run, d.H, d.dx, in.width, d.V, in.S0, d.a);
+
+    // Range of the method.
+    if (d.Da < DaTableMin || d.Da > DaTableMax)
+    {
+        d.warnings.push_back("Da = dx/H = " + fmt(d.Da) + " is outside the paper's Table 1 range " +
+                             fmt(DaTableMin) + " to " + fmt(DaTableMax) +
+                             ": Eqs. 28-29 and Ce are extrapolated");
+    }
+    if (d.Fr < 1)
+    {
+        d.warnings.push_back("the flow is subcritical (Froude number " + fmt(d.Fr) +
+                             " < 1): the paper's set-up needs supercritical flow so that the outlet "
+                             "does not affect the flow upstream (a periodic channel does not mind)");
+    }
+    if (!d.onCriterion)
+    {
+        d.warnings.push_back("Calpha Da = " + fmt(d.Calpha * d.Da) + " is not kappa = 0.4 (Eq. 30): " +
+                             (d.similarity > 1 ? "too turbulent, the profile flatter than the log law"
+                                               : "too little turbulent viscosity") +
+                             "; give only alpha or only dx to design on the criterion");
+    }
+    return d;
+}
+} // namespace openChannel
+} // namespace sphFoam

@@ -1,0 +1,64 @@
+// The design procedure of the paper's Fig. 9 (physics.md §4 "Design procedure"):
+// from q, S0, the roughness (n or ks) and α (or dx) to the normal depth, the
+// particle spacing on the similarity criterion Cα Da = κ (Eq. 30), the profile
+// a, b and the roughness coefficient C_rough (Eq. 25), plus the size and cost of
+// a periodic run. Inputs outside the method's range throw DesignError (naming the
+// input keyword) or are reported in warnings.
+#pragma once
+
+#include "Calibration.H"
+#include "hydraulicRadius.H"
+#include "ks.H"
+#include "runCost.H"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sphFoam
+{
+namespace openChannel
+{
+struct DesignInputs
+{
+    double q = 0;                       //!< discharge per unit width (m²/s)
+    double S0 = 0;                      //!< bed slope
+    std::optional<double> n;            //!< Manning n (s/m^{1/3}); exactly one of n, ks
+    std::optional<double> ks;           //!< Nikuradse roughness (m)
+    RoughnessLaw roughnessLaw = RoughnessLaw::strickler;
+    std::optional<double> alpha;        //!< artificial viscosity α; Eq. 30 then gives dx
+    std::optional<double> dx;           //!< particle spacing (m); Eq. 30 then gives α
+    double width = 0;                   //!< channel width B (m), 3-D; 0: wide (2-D)
+    std::optional<double> Ce;           //!< override of the calibration's Ce
+    Calibration calibration = paperCalibration();
+    RunSettings run;
+};
+
+//- α used when neither alpha nor dx is given (Monaghan's free-surface value, Table 1's).
+constexpr double defaultAlpha = 0.01;
+
+struct ChannelDesign
+{
+    DesignInputs inputs;
+    std::string mode;       //!< which of alpha / dx was given and what Eq. 30 picked
+    bool onCriterion = true;
+
+    // Step 1: hydraulics (Eqs. 10, 11, 15)
+    double H = 0, Rh = 0, V = 0, vstar = 0, Fr = 0, n = 0, ks = 0;
+    // Step 2: discretisation (Eqs. 18, 29, 30)
+    double alpha = 0, Calpha = 0, Da = 0, dx = 0, dxc = 0, similarity = 1;
+    // Step 3: profile (Eqs. 28, 22)
+    double a = 0, aOverVstar = 0, b = 0;
+    // Step 4: friction (Eqs. 24, 25)
+    double Ce = 0, de = 0, Crough = 0;
+
+    RunEstimate run;
+    std::vector<std::string> warnings;
+};
+
+//- The design. Throws DesignError for non-positive q, S0, n, ks, width, dx, for
+//  α < 0 (given, or resulting from a given dx), for n and ks both or neither
+//  given, and for d_e = Ce dx at or above the depth.
+ChannelDesign designChannel(const DesignInputs& in);
+} // namespace openChannel
+} // namespace sphFoam

@@ -1,0 +1,274 @@
+#include "ChannelDesignDict.H"
+
+#include "Calibration.H"
+#include "DesignError.H"
+#include "openChannelConstants.H"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+namespace sphFoam
+{
+namespace openChannel
+{
+const std::vector<std::string>& designDictKeywords()
+{
+    static const std::vector<std::string> k{
+        "q", "S0", "n", "ks", "roughnessLaw", "alpha", "dx", "width", "Ce", "calibration", "calibrationFile",
+        "length", "CFL", "hdx", "csFactor", "settlingDiffusionTimes"};
+    return k;
+}
+
+namespace
+{
+std::optional<double> optionalScalar(const Dictionary& d, const char* keyword)
+{
+    if (!d.found(keyword)) return std::nullopt;
+    return d.get<double>(keyword);
+}
+
+// Shortest text that reads back as v (so $dx elsewhere is the design's dx).
+std::string exact(double v)
+{
+    for (int p = 6; p < 17; ++p)
+    {
+        const std::string s = formatScalar(v, p);
+        if (std::strtod(s.c_str(), nullptr) == v) return s;
+    }
+    return formatScalar(v, 17);
+}
+
+std::string fmt(double v, int p = 4) { return formatScalar(v, p); }
+} // namespace
+
+DesignInputs readDesignInputs(const Dictionary& dict, const std::filesystem::path& caseDir)
+{
+    DesignInputs in;
+    in.q = dict.get<double>("q");
+    in.S0 = dict.get<double>("S0");
+    in.n = optionalScalar(dict, "n");
+    in.ks = optionalScalar(dict, "ks");
+    in.roughnessLaw = roughnessLawFromName(dict.getWordOrDefault("roughnessLaw", roughnessLawNames(), "strickler"));
+    in.alpha = optionalScalar(dict, "alpha");
+    in.dx = optionalScalar(dict, "dx");
+    in.width = dict.getOrDefault<double>("width", 0.0);
+    if (dict.found("width") && !(in.width > 0)) dict.fatalExpects("width", "a positive scalar (m)");
+    in.Ce = optionalScalar(dict, "Ce");
+
+    const std::string calibration = dict.getWordOrDefault("calibration", calibrationNames(), "sphFoam");
+    std::filesystem::path calibrationFile;
+    if (dict.found("calibrationFile"))
+    {
+        calibrationFile = dict.get<std::string>("calibrationFile");
+        if (calibrationFile.is_relative()) calibrationFile = caseDir / calibrationFile;
+        if (calibration != "sphFoam") dict.fatal("calibrationFile", "is only read with calibration sphFoam");
+        if (!std::filesystem::exists(calibrationFile))
+            dict.fatal("calibrationFile", "names a file that does not exist: " + calibrationFile.string());
+    }
+    in.calibration = calibrationByName(calibration, calibrationFile);
+
+    in.run.length = dict.getOrDefault<double>("length", 0.0);
+    if (dict.found("length") && !(in.run.length > 0)) dict.fatalExpects("length", "a positive scalar (m)");
+    in.run.CFL = dict.getOrDefault<double>("CFL", in.run.CFL);
+    in.run.hdx = dict.getOrDefault<double>("hdx", in.run.hdx);
+    in.run.csFactor = dict.getOrDefault<double>("csFactor", in.run.csFactor);
+    in.run.settlingDiffusionTimes = dict.getOrDefault<double>("settlingDiffusionTimes", in.run.settlingDiffusionTimes);
+    return in;
+}
+
+ChannelDesign designFromDictionary(const Dictionary& dict, const std::filesystem::path& caseDir)
+{
+    const DesignInputs in = readDesignInputs(dict, caseDir);
+    ChannelDesign d;
+    try
+    {
+        d = designChannel(in);
+    }
+    catch (const DesignError& e)
+    {
+        dict.fatal(e.keyword(), e.reason());
+    }
+    const auto& known = designDictKeywords();
+    for (const std::string& k : dict.toc())
+    {
+        if (k != "FoamFile" && std::find(known.begin(), known.end(), k) == known.end())
+            d.warnings.push_back("unknown keyword '" + k + "' in " + dict.file() + " ignored");
+    }
+    return d;
+}
+
+namespace
+{
+struct Row
+{
+    std::string name, value, unit, what;
+};
+
+void table(std::ostream& os, const std::string& title, const std::vector<Row>& rows)
+{
+    os << title << "\n";
+    for (const Row& r : rows)
+    {
+        os << "    " << std::left << std::setw(14) << r.name << std::setw(14) << r.value << std::setw(10) << r.unit
+           << r.what << "\n";
+    }
+    os << std::right;
+}
+
+std::string sci(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return buf;
+}
+} // namespace
+
+void printDesign(std::ostream& os, const ChannelDesign& d)
+{
+    const DesignInputs& in = d.inputs;
+    const Calibration& c = in.calibration;
+    os << "Open-channel design (the paper's Fig. 9; similarity criterion Calpha Da = kappa, Eq. 30)\n";
+    os << "Calibration: " << c.name;
+    if (!c.file.empty()) os << " (" << c.file << ")";
+    os << "\n    source: " << c.source << "\n    Ce = " << fmt(c.Ce) << ", Calpha = " << fmt(c.calpha.slope)
+       << " alpha + " << fmt(c.calpha.intercept);
+    if (in.Ce) os << "; Ce overridden by the input: " << fmt(*in.Ce);
+    os << "\n" << d.mode << "\n\n";
+
+    std::vector<Row> inputs{
+        {"q", fmt(in.q), "m2/s", "discharge per unit width"},
+        {"S0", fmt(in.S0), "-", "bed slope"},
+        {in.n ? "n" : "ks", fmt(in.n ? *in.n : *in.ks), in.n ? "s/m^1/3" : "m",
+         in.n ? "Manning roughness" : "Nikuradse roughness"},
+        {"roughnessLaw", roughnessLawName(in.roughnessLaw), "", "ks <-> n form (Eq. 15)"},
+        {"section", in.width > 0 ? "rectangular" : "wide", "",
+         in.width > 0 ? "width " + fmt(in.width) + " m (3-D)" : "2-D x-z, unit width"}};
+    table(os, "Inputs", inputs);
+
+    const bool rect = in.width > 0;
+    std::vector<Row> hyd{
+        {"H", fmt(d.H), "m", "normal depth (Eq. 11)"},
+        {"V", fmt(d.V), "m/s", "mean velocity q/H"},
+        {"vstar", fmt(d.vstar), "m/s", "friction velocity sqrt(g Rh S0) (Eq. 10)"},
+        {"Fr", fmt(d.Fr), "-", std::string("Froude number V/sqrt(g H): ") + (d.Fr > 1 ? "supercritical" : "subcritical")},
+        {in.n ? "ks" : "n", in.n ? fmt(d.ks) : fmt(d.n), in.n ? "m" : "s/m^1/3",
+         (in.n ? "Nikuradse roughness, " : "Manning n, ") + roughnessLawName(in.roughnessLaw) + " form (Eq. 15)"}};
+    if (rect) hyd.insert(hyd.begin() + 1, Row{"Rh", fmt(d.Rh), "m", "hydraulic radius BH/(B+2H) (Eq. 10)"});
+    table(os, "Hydraulics", hyd);
+
+    table(os, "Discretisation",
+          {{"alpha", fmt(d.alpha), "-", "artificial viscosity (Eq. 3)"},
+           {"Calpha", fmt(d.Calpha), "-", "Eq. 29"},
+           {"Da", fmt(d.Da), "-", "dx/H (Eq. 18)"},
+           {"dx", fmt(d.dx), "m", "fluid particle spacing"},
+           {"dxc", fmt(d.dxc), "m", "boundary particle spacing, 0.4 dx"},
+           {"Calpha Da", fmt(d.Calpha * d.Da), "-", "kappa = 0.4 on the criterion (Eq. 30)"}});
+    table(os, "Velocity profile v(z) = a ln(z/ks) + b (Eq. 19)",
+          {{"a", fmt(d.a), "m/s", "vstar/(Calpha Da) (Eq. 28), a/vstar = " + fmt(d.aOverVstar)},
+           {"b", fmt(d.b), "m/s", "V - a (ln(H/ks) - 1) (Eq. 22)"}});
+    table(os, "Boundary friction",
+          {{"Ce", fmt(d.Ce), "-", "d_e/dx (Eq. 24)"},
+           {"de", fmt(d.de), "m", "effective distance Ce dx (Eq. 24)"},
+           {"Crough", fmt(d.Crough), "-", "roughness coefficient (Eq. 25)"}});
+
+    const RunEstimate& r = d.run;
+    const std::string dims = std::to_string(r.nx) + (rect ? " x " + std::to_string(r.ny) : "") + " x " +
+                             std::to_string(r.nz);
+    table(os, "Periodic channel run (estimate)",
+          {{"length", fmt(r.length), "m", in.run.length > 0 ? "periodic length, nx dx" :
+                                               "periodic length, nx dx (default " + fmt(in.run.lengthOverH) + " H)"},
+           {"particles", sci(r.nParticles), "", "fluid, " + dims + " (nx" + (rect ? " ny" : "") + " nz)"},
+           {"h", fmt(r.h), "m", "smoothing length, hdx = " + fmt(in.run.hdx)},
+           {"cs", fmt(r.cs), "m/s", "sound speed, " + fmt(in.run.csFactor) + " V (Eq. 5)"},
+           {"dt", sci(r.dt), "s", "CFL h/cs, CFL = " + fmt(in.run.CFL)},
+           {"nutMax", fmt(r.nutMax), "m2/s", "g S0 H^2/(4 a) (Eq. 21, mid-depth)"},
+           {"settling", fmt(r.settlingTime), "s", fmt(in.run.settlingDiffusionTimes) + " diffusion times H^2/nutMax = " +
+                                                     fmt(r.diffusionTime) + " s"},
+           {"steps", sci(r.nSteps), "", "settling / dt"},
+           {"cost", sci(r.particleEvaluations), "", "particle force evaluations (" +
+                                                        std::to_string(in.run.evaluationsPerStep) + " per step, RK3)"}});
+    for (const std::string& w : d.warnings) os << "Warning: " << w << "\n";
+    os.flush();
+}
+
+std::string designDictText(const ChannelDesign& d)
+{
+    const DesignInputs& in = d.inputs;
+    const Calibration& c = in.calibration;
+    std::ostringstream os;
+    Dictionary header = foamFileHeader("dictionary", "channelDesign", "system");
+    os << header.toString() << "\n";
+    os << "// Design of an open-channel SPH run (the paper's Fig. 9), written by channelDesign\n"
+          "// from system/channelDesignDict: edit that file and rerun channelDesign.\n"
+          "// Use it from another dictionary by   #include \"channelDesign\"   then $dx, $Crough, $H ...\n"
+          "// Calibration: "
+       << c.name << (c.file.empty() ? "" : " (" + c.file + ")") << "; source: " << c.source << "\n";
+    for (const std::string& w : d.warnings) os << "// Warning: " << w << "\n";
+
+    const auto line = [&](const std::string& k, const std::string& v, const std::string& comment) {
+        std::string kv = k + std::string(k.size() < 16 ? 16 - k.size() : 1, ' ') + v + ";";
+        if (kv.size() < 40) kv += std::string(40 - kv.size(), ' ');
+        os << kv << " // " << comment << "\n";
+    };
+    const auto num = [&](const std::string& k, double v, const std::string& comment) { line(k, exact(v), comment); };
+    const auto count = [&](const std::string& k, long v, const std::string& comment) {
+        line(k, std::to_string(v), comment);
+    };
+
+    os << "\n// Inputs\n";
+    num("q", in.q, "discharge per unit width (m^2/s)");
+    num("S0", in.S0, "bed slope (-)");
+    line("roughnessLaw", roughnessLawName(in.roughnessLaw), "ks <-> n form (Eq. 15)");
+    line("calibration", c.name, "Ce and Calpha law used");
+    if (in.width > 0) num("width", in.width, "channel width B (m), 3-D");
+    line("roughnessInput", in.n ? "n" : "ks", "which roughness was given");
+
+    os << "\n// Hydraulics\n";
+    num("H", d.H, "normal depth (m), Eq. 11");
+    num("Rh", d.Rh, "hydraulic radius (m), Eq. 10");
+    num("V", d.V, "mean velocity q/H (m/s)");
+    num("vstar", d.vstar, "friction velocity (m/s), Eq. 10");
+    num("Fr", d.Fr, "Froude number V/sqrt(g H) (-)");
+    num("n", d.n, "Manning n (s/m^(1/3))");
+    num("ks", d.ks, "Nikuradse roughness (m), Eq. 15");
+
+    os << "\n// Discretisation\n";
+    num("alpha", d.alpha, "artificial viscosity coefficient (-), Eq. 3");
+    num("Calpha", d.Calpha, "Calpha (-), Eq. 29");
+    num("Da", d.Da, "discretisation number dx/H (-), Eq. 18");
+    num("dx", d.dx, "fluid particle spacing (m)");
+    num("dxc", d.dxc, "boundary particle spacing 0.4 dx (m)");
+
+    os << "\n// Velocity profile v(z) = a ln(z/ks) + b, Eq. 19\n";
+    num("a", d.a, "profile slope (m/s), Eq. 28");
+    num("b", d.b, "profile intercept (m/s), Eq. 22");
+
+    os << "\n// Boundary friction\n";
+    num("Ce", d.Ce, "effective distance / dx (-), Eq. 24");
+    num("de", d.de, "effective distance Ce dx (m), Eq. 24");
+    num("Crough", d.Crough, "roughness coefficient (-), Eq. 25");
+
+    const RunEstimate& r = d.run;
+    os << "\n// Periodic channel run (estimate)\n";
+    num("hdx", in.run.hdx, "smoothing length / dx (-)");
+    num("h", r.h, "smoothing length (m)");
+    num("cs", r.cs, "sound speed " + exact(in.run.csFactor) + " V (m/s)");
+    num("CFL", in.run.CFL, "Courant number (-)");
+    num("dt", r.dt, "time step CFL h/cs (s)");
+    num("length", r.length, "periodic length nx dx (m)");
+    count("nx", r.nx, "particles along the channel (-)");
+    if (in.width > 0) count("ny", r.ny, "particles across the channel (-)");
+    count("nz", r.nz, "particles over the depth (-)");
+    num("nParticles", r.nParticles, "fluid particles (-)");
+    num("nutMax", r.nutMax, "turbulent viscosity at mid-depth (m^2/s), Eq. 21");
+    num("settlingTime", r.settlingTime, "time to settle (s)");
+    num("nSteps", r.nSteps, "time steps to settle (-)");
+    os << "\n// ************************************************************************* //\n";
+    return os.str();
+}
+} // namespace openChannel
+} // namespace sphFoam

@@ -1,0 +1,118 @@
+// The channelDesign application end to end on temporary cases: it writes
+// system/channelDesign, which parses and defines $dx, $Crough, $H for other
+// dictionaries; a bad input exits 1 naming file:line and keyword.
+#include "dictionary/Dictionary.H"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+using namespace sphFoam;
+namespace fs = std::filesystem;
+
+namespace
+{
+struct TempCase
+{
+    fs::path dir;
+    explicit TempCase(const std::string& name)
+        : dir(fs::temp_directory_path() / ("channelDesign_" + name + "_" + std::to_string(::getpid())))
+    {
+        fs::remove_all(dir);
+        fs::create_directories(dir / "system");
+    }
+    ~TempCase() { fs::remove_all(dir); }
+    void dict(const std::string& body) const
+    {
+        std::ofstream(dir / "system" / "channelDesignDict")
+            << "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n"
+               "    object channelDesignDict;\n}\n"
+            << body;
+    }
+    // Exit code of channelDesign -case dir [extra]; output in log.
+    int run(const std::string& extra, std::string& log) const
+    {
+        const fs::path logFile = dir / "log.channelDesign";
+        const std::string cmd = std::string(SPHFOAM_BIN_DIR) + "/channelDesign -case " + dir.string() + " " + extra +
+                                " > " + logFile.string() + " 2>&1";
+        const int status = std::system(cmd.c_str());
+        std::ifstream is(logFile);
+        std::stringstream ss;
+        ss << is.rdbuf();
+        log = ss.str();
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+};
+} // namespace
+
+TEST(openChannelApp, writesDesignThatOthersInclude)
+{
+    TempCase c("good");
+    c.dict("q 10;\nS0 0.01;\nn 0.02;\nalpha 0.01;\ncalibration paper;\n");
+    std::string log;
+    ASSERT_EQ(c.run("", log), 0) << log;
+    EXPECT_NE(log.find("Crough"), std::string::npos) << log;
+    EXPECT_NE(log.find("Calibration: paper"), std::string::npos) << log;
+    const Dictionary d = Dictionary::read(c.dir / "system" / "channelDesign");
+    EXPECT_NEAR(d.get<double>("H"), 1.516, 0.0005);
+    EXPECT_NEAR(d.get<double>("dx"), 0.0758, 0.00005);
+    EXPECT_NEAR(d.get<double>("Crough"), 0.0050, 0.00005);
+    EXPECT_NEAR(d.get<double>("dxc"), 0.4 * d.get<double>("dx"), 1e-12);
+    for (const char* k : {"V", "vstar", "Fr", "Da", "alpha", "Calpha", "a", "b", "de", "Ce", "ks", "n", "q", "S0",
+                          "h", "cs", "dt"})
+        EXPECT_TRUE(d.found(k)) << k;
+    EXPECT_EQ(d.subDict("FoamFile").get<std::string>("object"), "channelDesign");
+
+    // Another dictionary of the case uses it.
+    std::ofstream(c.dir / "system" / "blockParticlesDict") << "#include \"channelDesign\"\nspacing $dx;\nfriction $Crough;\ndepth $H;\n";
+    const Dictionary user = Dictionary::read(c.dir / "system" / "blockParticlesDict");
+    EXPECT_EQ(user.get<double>("spacing"), d.get<double>("dx"));
+    EXPECT_EQ(user.get<double>("friction"), d.get<double>("Crough"));
+    EXPECT_EQ(user.get<double>("depth"), d.get<double>("H"));
+}
+
+TEST(openChannelApp, defaultCalibrationIsSphFoamAndDryRunWritesNothing)
+{
+    TempCase c("dry");
+    c.dict("q 10;\nS0 0.01;\nn 0.02;\n");
+    std::string log;
+    ASSERT_EQ(c.run("-dry-run", log), 0) << log;
+    EXPECT_NE(log.find("Calibration: sphFoam"), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(c.dir / "system" / "channelDesign"));
+}
+
+TEST(openChannelApp, warningsArePrinted)
+{
+    TempCase c("warn");
+    c.dict("q 2;\nS0 0.0005;\nn 0.02;\nalpha 0.01;\nalhpa 0.02;\n");
+    std::string log;
+    ASSERT_EQ(c.run("", log), 0) << log;
+    EXPECT_NE(log.find("Warning: the flow is subcritical"), std::string::npos) << log;
+    EXPECT_NE(log.find("Warning: unknown keyword 'alhpa'"), std::string::npos) << log;
+}
+
+TEST(openChannelApp, refusesNegativeAlphaFromDx)
+{
+    TempCase c("bad");
+    c.dict("q 10;\nS0 0.01;\nn 0.02;\ndx 0.3;\n");
+    std::string log;
+    EXPECT_EQ(c.run("", log), 1) << log;
+    EXPECT_NE(log.find("channelDesignDict:11: keyword 'dx'"), std::string::npos) << log;
+    EXPECT_NE(log.find("alpha"), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(c.dir / "system" / "channelDesign"));
+}
+
+TEST(openChannelApp, refusesNonPositiveQ)
+{
+    TempCase c("badq");
+    c.dict("q -1;\nS0 0.01;\nn 0.02;\n");
+    std::string log;
+    EXPECT_EQ(c.run("", log), 1) << log;
+    EXPECT_NE(log.find("channelDesignDict:8: keyword 'q'"), std::string::npos) << log;
+}

@@ -1,0 +1,207 @@
+// The design procedure (physics.md §4, the paper's Fig. 9): the worked example,
+// the paper's Fig. 4 example of Eq. 25, the range checks and refusals.
+#include "Calibration.H"
+#include "ChannelDesign.H"
+#include "Crough.H"
+#include "DesignError.H"
+#include "de.H"
+#include "ks.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sphFoam::openChannel;
+
+namespace
+{
+DesignInputs workedExample()
+{
+    DesignInputs in;
+    in.q = 10;
+    in.n = 0.02;
+    in.S0 = 0.01;
+    in.alpha = 0.01;
+    in.calibration = paperCalibration();
+    return in;
+}
+
+bool hasWarning(const ChannelDesign& d, const std::string& text)
+{
+    for (const auto& w : d.warnings)
+        if (w.find(text) != std::string::npos) return true;
+    return false;
+}
+
+std::string refusedKeyword(const DesignInputs& in)
+{
+    try
+    {
+        designChannel(in);
+    }
+    catch (const DesignError& e)
+    {
+        return e.keyword();
+    }
+    return "";
+}
+} // namespace
+
+TEST(openChannelDesign, workedExample)
+{
+    const ChannelDesign d = designChannel(workedExample());
+    std::printf("worked example: H %.4f vstar %.4f V %.4f Da %.4f dx %.5f a %.4f ks %.5f b %.4f de %.4f Crough %.6f Fr %.3f\n",
+                d.H, d.vstar, d.V, d.Da, d.dx, d.a, d.ks, d.b, d.de, d.Crough, d.Fr);
+    EXPECT_NEAR(d.H, 1.516, 0.0005);
+    EXPECT_NEAR(d.vstar, 0.386, 0.0005);
+    EXPECT_NEAR(d.V, 6.60, 0.005);
+    EXPECT_NEAR(d.Da, 0.05, 1e-12);
+    EXPECT_NEAR(d.dx, 0.0758, 0.00005);
+    EXPECT_NEAR(d.a, 0.964, 0.0005);
+    EXPECT_NEAR(d.ks, 0.0170, 0.00005);
+    EXPECT_NEAR(d.b, 3.23, 0.005);
+    EXPECT_NEAR(d.de, 0.132, 0.0005);
+    EXPECT_NEAR(d.Crough, 0.0050, 0.00005);
+    EXPECT_NEAR(d.Calpha, 8, 1e-12);
+    EXPECT_NEAR(d.dxc, 0.4 * d.dx, 1e-15);
+    EXPECT_TRUE(d.onCriterion);
+    EXPECT_GT(d.Fr, 1);
+    EXPECT_TRUE(d.warnings.empty());
+    // Run estimate: 10 H of periodic length, cs = 10 V, dt = 0.2 h / cs.
+    EXPECT_EQ(d.run.nz, std::lround(1 / 0.05));
+    EXPECT_EQ(d.run.nx, std::lround(10 / 0.05));
+    EXPECT_NEAR(d.run.length, d.run.nx * d.dx, 1e-12);
+    EXPECT_NEAR(d.run.cs, 10 * d.V, 1e-12);
+    EXPECT_NEAR(d.run.dt, 0.2 * d.dx / (10 * d.V), 1e-15);
+    EXPECT_NEAR(d.run.diffusionTime, 4 * d.a / (9.81 * 0.01), 1e-9);
+    EXPECT_NEAR(d.run.nSteps, std::ceil(5 * d.run.diffusionTime / d.run.dt), 0.5);
+}
+
+TEST(openChannelDesign, fig4ExampleEq25)
+{
+    // q = 20, H = 2.354, n = 0.0212, a = 1.68, b = 2.40, Ce = 1.29, dx = 0.1 -> 0.00802
+    const double ks = ksFromNStrickler(0.0212);
+    const double C = Crough(0.01, 2.354, effectiveDistance(1.29, 0.1), 1.68, 2.40, ks);
+    EXPECT_NEAR(C, 0.00802, 0.000005);
+    // and Eq. 23 gives back d_e
+    EXPECT_NEAR(effectiveDistanceFromCrough(C, 1.68, 2.40, ks, 0.01, 2.354), 0.129, 1e-9);
+}
+
+TEST(openChannelDesign, givenDxOnCriterion)
+{
+    const ChannelDesign ref = designChannel(workedExample());
+    DesignInputs in = workedExample();
+    in.alpha.reset();
+    in.dx = ref.dx;
+    const ChannelDesign d = designChannel(in);
+    EXPECT_NEAR(d.alpha, 0.01, 1e-12);
+    EXPECT_NEAR(d.Crough, ref.Crough, 1e-12);
+    // A coarser dx: α from Eq. 30, smaller
+    in.dx = 0.1;
+    const ChannelDesign c = designChannel(in);
+    EXPECT_NEAR(c.Da, 0.1 / c.H, 1e-15);
+    EXPECT_NEAR(c.Calpha * c.Da, 0.4, 1e-12);
+    EXPECT_NEAR(c.alpha, (0.4 / c.Da - 2.5) / 550, 1e-15);
+    EXPECT_LT(c.alpha, 0.01);
+    // Neither given: α = 0.01
+    in.dx.reset();
+    EXPECT_NEAR(designChannel(in).dx, ref.dx, 1e-15);
+}
+
+TEST(openChannelDesign, refusals)
+{
+    DesignInputs in = workedExample();
+    in.alpha.reset();
+    in.dx = 0.3;   // Da = 0.2 > κ / 2.5 = 0.16: α < 0
+    EXPECT_THROW(designChannel(in), DesignError);
+    EXPECT_EQ(refusedKeyword(in), "dx");
+    try
+    {
+        designChannel(in);
+    }
+    catch (const DesignError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("alpha"), std::string::npos) << e.what();
+    }
+
+    for (const char* kw : {"q", "S0", "n"})
+    {
+        DesignInputs bad = workedExample();
+        if (kw == std::string("q")) bad.q = 0;
+        if (kw == std::string("S0")) bad.S0 = -0.01;
+        if (kw == std::string("n")) bad.n = 0;
+        EXPECT_EQ(refusedKeyword(bad), kw);
+    }
+    DesignInputs bad = workedExample();
+    bad.n.reset();
+    EXPECT_EQ(refusedKeyword(bad), "n");           // neither n nor ks
+    bad.ks = -1;
+    EXPECT_EQ(refusedKeyword(bad), "ks");
+    bad.ks = 0.01;
+    bad.n = 0.02;
+    EXPECT_EQ(refusedKeyword(bad), "ks");          // both
+    bad = workedExample();
+    bad.alpha = -0.001;
+    EXPECT_EQ(refusedKeyword(bad), "alpha");
+    bad = workedExample();
+    bad.Ce = 30;                                   // d_e = 30 dx > H
+    EXPECT_EQ(refusedKeyword(bad), "Ce");
+    bad = workedExample();
+    bad.width = -2;
+    EXPECT_EQ(refusedKeyword(bad), "width");
+}
+
+TEST(openChannelDesign, warnings)
+{
+    // Subcritical: a mild slope.
+    DesignInputs in = workedExample();
+    in.S0 = 0.0005;
+    in.q = 2;
+    const ChannelDesign sub = designChannel(in);
+    EXPECT_LT(sub.Fr, 1);
+    EXPECT_TRUE(hasWarning(sub, "subcritical"));
+    // Da outside Table 1's range: α = 0 gives Da = 0.16 (inside); a given fine dx, α and dx together.
+    in = workedExample();
+    in.dx = 0.01;    // Da = 0.0066, off the criterion too
+    const ChannelDesign fine = designChannel(in);
+    EXPECT_TRUE(hasWarning(fine, "outside the paper's Table 1 range"));
+    EXPECT_TRUE(hasWarning(fine, "not kappa"));
+    EXPECT_FALSE(fine.onCriterion);
+    EXPECT_NEAR(fine.a, fine.vstar / (8 * fine.Da), 1e-12);   // Eq. 28 off the criterion
+}
+
+TEST(openChannelDesign, ksInputAndLogLaw)
+{
+    // ks given (Strickler) gives the same design as its n.
+    const ChannelDesign ref = designChannel(workedExample());
+    DesignInputs in = workedExample();
+    in.n.reset();
+    in.ks = ref.ks;
+    const ChannelDesign d = designChannel(in);
+    EXPECT_NEAR(d.H, ref.H, 1e-12);
+    EXPECT_NEAR(d.n, 0.02, 1e-14);
+    // logLaw with n: same depth, ks from the log form; with that ks: back to n.
+    in = workedExample();
+    in.roughnessLaw = RoughnessLaw::logLaw;
+    const ChannelDesign l = designChannel(in);
+    EXPECT_NEAR(l.H, ref.H, 1e-14);
+    EXPECT_NEAR(l.ks, ksFromNLogLaw(0.02, l.H), 1e-15);
+    in.n.reset();
+    in.ks = l.ks;
+    const ChannelDesign lk = designChannel(in);
+    EXPECT_NEAR(lk.H, l.H, 1e-9);
+    EXPECT_NEAR(lk.n, 0.02, 1e-10);
+}
+
+TEST(openChannelDesign, rectangularSection)
+{
+    DesignInputs in = workedExample();
+    in.width = 3;
+    const ChannelDesign d = designChannel(in);
+    EXPECT_NEAR(d.Rh, 3 * d.H / (3 + 2 * d.H), 1e-14);
+    EXPECT_NEAR(d.vstar, std::sqrt(9.81 * d.Rh * 0.01), 1e-14);
+    EXPECT_NEAR(d.V * d.H, 10, 1e-9);
+    EXPECT_EQ(d.run.ny, std::lround(3 / d.dx));
+    in.width = 1e9;
+    EXPECT_NEAR(designChannel(in).H, designChannel(workedExample()).H, 1e-6);
+}
