@@ -6,3 +6,4 @@ endfunction()
 
 add_subdirectory(solvers/sphFoam)
 add_subdirectory(utilities/preProcessing/blockParticles)
+add_subdirectory(utilities/preProcessing/channelDesign)

@@ -159,12 +159,15 @@ ChannelDesign designChannel(const DesignInputs& in)
             "gives the effective distance d_e = Ce dx = " + fmt(d.de) + " m, not below the depth H = " +
             fmt(d.H) + " m: Eq. 25 needs d_e < H (a finer dx)");
     }
+    // Eq. 19 at d_e, with b from Eq. 22: v(d_e) = V − a (ln(H/d_e) − 1), independent
+    // of ks: not positive when d_e is too small a fraction of the depth for a.
     const double vde = profileVelocity(d.de, d.a, d.b, d.ks);
     if (!(vde > 0))
     {
-        throw DesignError(roughnessKeyword,
-            "gives a fitted profile a ln(z/ks) + b (Eq. 19) of " + fmt(vde) + " m/s at d_e = " + fmt(d.de) +
-            " m (ks = " + fmt(d.ks) + " m): Eq. 25 needs it positive");
+        throw DesignError(in.dx || !in.alpha ? "dx" : "alpha",
+            "gives a fitted profile a ln(z/ks) + b (Eq. 19) of " + fmt(vde) + " m/s at d_e = Ce dx = " +
+            fmt(d.de) + " m (a = " + fmt(d.a) + " m/s, b = " + fmt(d.b) +
+            " m/s): Eq. 25 needs it positive (a coarser dx, or alpha and dx on the criterion)");
     }
     d.Crough = Crough(in.S0, d.H, d.de, d.a, d.b, d.ks);
 

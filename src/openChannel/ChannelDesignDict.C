@@ -5,6 +5,7 @@
 #include "openChannelConstants.H"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iomanip>
@@ -125,6 +126,9 @@ std::string sci(double v)
     std::snprintf(buf, sizeof buf, "%.3g", v);
     return buf;
 }
+
+// Whole counts below a billion in full, larger ones in 3 digits.
+std::string count(double v) { return v < 1e9 ? std::to_string(std::llround(v)) : sci(v); }
 } // namespace
 
 void printDesign(std::ostream& os, const ChannelDesign& d)
@@ -181,14 +185,14 @@ void printDesign(std::ostream& os, const ChannelDesign& d)
     table(os, "Periodic channel run (estimate)",
           {{"length", fmt(r.length), "m", in.run.length > 0 ? "periodic length, nx dx" :
                                                "periodic length, nx dx (default " + fmt(in.run.lengthOverH) + " H)"},
-           {"particles", sci(r.nParticles), "", "fluid, " + dims + " (nx" + (rect ? " ny" : "") + " nz)"},
+           {"particles", count(r.nParticles), "", "fluid, " + dims + " (nx" + (rect ? " ny" : "") + " nz)"},
            {"h", fmt(r.h), "m", "smoothing length, hdx = " + fmt(in.run.hdx)},
            {"cs", fmt(r.cs), "m/s", "sound speed, " + fmt(in.run.csFactor) + " V (Eq. 5)"},
            {"dt", sci(r.dt), "s", "CFL h/cs, CFL = " + fmt(in.run.CFL)},
            {"nutMax", fmt(r.nutMax), "m2/s", "g S0 H^2/(4 a) (Eq. 21, mid-depth)"},
            {"settling", fmt(r.settlingTime), "s", fmt(in.run.settlingDiffusionTimes) + " diffusion times H^2/nutMax = " +
                                                      fmt(r.diffusionTime) + " s"},
-           {"steps", sci(r.nSteps), "", "settling / dt"},
+           {"steps", count(r.nSteps), "", "settling / dt"},
            {"cost", sci(r.particleEvaluations), "", "particle force evaluations (" +
                                                         std::to_string(in.run.evaluationsPerStep) + " per step, RK3)"}});
     for (const std::string& w : d.warnings) os << "Warning: " << w << "\n";

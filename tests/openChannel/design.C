@@ -58,8 +58,10 @@ TEST(openChannelDesign, workedExample)
     EXPECT_NEAR(d.Da, 0.05, 1e-12);
     EXPECT_NEAR(d.dx, 0.0758, 0.00005);
     EXPECT_NEAR(d.a, 0.964, 0.0005);
-    EXPECT_NEAR(d.ks, 0.0170, 0.00005);
-    EXPECT_NEAR(d.b, 3.23, 0.005);
+    // The hand check's ks = 0.0170 and b = 3.23 carry a rounded intermediate: with
+    // g = 9.81 Strickler gives ks = 0.01706 and then b = 3.236 (0.4 %, 0.2 %).
+    EXPECT_NEAR(d.ks, 0.0170, 0.0001);
+    EXPECT_NEAR(d.b, 3.23, 0.01);
     EXPECT_NEAR(d.de, 0.132, 0.0005);
     EXPECT_NEAR(d.Crough, 0.0050, 0.00005);
     EXPECT_NEAR(d.Calpha, 8, 1e-12);
@@ -80,7 +82,9 @@ TEST(openChannelDesign, workedExample)
 TEST(openChannelDesign, fig4ExampleEq25)
 {
     // q = 20, H = 2.354, n = 0.0212, a = 1.68, b = 2.40, Ce = 1.29, dx = 0.1 -> 0.00802
-    const double ks = ksFromNStrickler(0.0212);
+    // ks of that row of Table 1 (Strickler from n = 0.0212 gives 0.02421: 0.00804)
+    const double ks = 0.02413;
+    EXPECT_NEAR(ksFromNStrickler(0.0212), ks, 0.01 * ks);
     const double C = Crough(0.01, 2.354, effectiveDistance(1.29, 0.1), 1.68, 2.40, ks);
     EXPECT_NEAR(C, 0.00802, 0.000005);
     // and Eq. 23 gives back d_e
@@ -160,14 +164,25 @@ TEST(openChannelDesign, warnings)
     const ChannelDesign sub = designChannel(in);
     EXPECT_LT(sub.Fr, 1);
     EXPECT_TRUE(hasWarning(sub, "subcritical"));
-    // Da outside Table 1's range: α = 0 gives Da = 0.16 (inside); a given fine dx, α and dx together.
+    // Da outside Table 1's range on the criterion: α = 0.05 gives Cα = 30, Da = 0.0133.
     in = workedExample();
-    in.dx = 0.01;    // Da = 0.0066, off the criterion too
+    in.alpha = 0.05;
     const ChannelDesign fine = designChannel(in);
+    EXPECT_NEAR(fine.Da, 0.4 / 30, 1e-12);
     EXPECT_TRUE(hasWarning(fine, "outside the paper's Table 1 range"));
-    EXPECT_TRUE(hasWarning(fine, "not kappa"));
-    EXPECT_FALSE(fine.onCriterion);
-    EXPECT_NEAR(fine.a, fine.vstar / (8 * fine.Da), 1e-12);   // Eq. 28 off the criterion
+    EXPECT_TRUE(fine.onCriterion);
+    // α and dx both given: off the criterion, Eq. 28 gives a.
+    in = workedExample();
+    in.dx = 0.1;
+    const ChannelDesign off = designChannel(in);
+    EXPECT_TRUE(hasWarning(off, "not kappa"));
+    EXPECT_TRUE(hasWarning(off, "too turbulent"));
+    EXPECT_FALSE(off.onCriterion);
+    EXPECT_NEAR(off.a, off.vstar / (8 * off.Da), 1e-12);
+    EXPECT_FALSE(hasWarning(off, "Table 1 range"));
+    // Far too fine off the criterion: the fitted profile is negative at d_e: refused.
+    in.dx = 0.01;
+    EXPECT_EQ(refusedKeyword(in), "dx");
 }
 
 TEST(openChannelDesign, ksInputAndLogLaw)

@@ -8,6 +8,8 @@
 #include "openChannelConstants.H"
 #include "vstar.H"
 
+#include "error/error.H"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -63,7 +65,7 @@ TEST(openChannelHydraulics, ksFromNBothForms)
 {
     // Strickler: n = ks^{1/6}/(8.1 √g) and back.
     const double ks = ksFromNStrickler(0.02);
-    EXPECT_NEAR(ks, 0.0170, 0.00005);
+    EXPECT_NEAR(ks, 0.01706, 0.000005);
     EXPECT_NEAR(nFromKsStrickler(ks), 0.02, 1e-15);
     // logLaw: Manning with n from the log form is the log law's mean velocity (Eq. 13).
     for (double Rh : {0.3, 1.5, 6.0})

@@ -1,0 +1,2 @@
+sphfoam_application(channelDesign channelDesign.C)
+target_link_libraries(channelDesign PRIVATE sphFoamOpenChannel sphFoamIO)
