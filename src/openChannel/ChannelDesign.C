@@ -157,7 +157,7 @@ ChannelDesign designChannel(const DesignInputs& in)
     {
         throw DesignError(in.Ce ? "Ce" : "dx",
             "gives the effective distance d_e = Ce dx = " + fmt(d.de) + " m, not below the depth H = " +
-            fmt(d.H) + " m: Eq. 25 needs d_e < H (a finer dx)");
+            fmt(d.H) + " m: Eq. 25 needs d_e < H (" + std::string(in.Ce ? "a smaller Ce or " : "") + "a finer dx)");
     }
     // Eq. 19 at d_e, with b from Eq. 22: v(d_e) = V − a (ln(H/d_e) − 1), independent
     // of ks: not positive when d_e is too small a fraction of the depth for a.
