@@ -24,6 +24,17 @@ FluidBlock FluidBlock::read(const std::string& name, const Dictionary& d, int di
     if (dimension == 2) b.min.y = b.max.y = 0;
     b.velocity = d.getOrDefault<dvec>("velocity", dvec(0, 0, 0));
     b.freeSurface = d.getOrDefault<double>("freeSurface", b.max.z);
+    if (const Dictionary* p = d.findDict("velocityProfile"))
+    {
+        p->getWord("type", {"logLaw"});
+        b.logLaw = true;
+        b.a = p->get<double>("a");
+        b.b = p->get<double>("b");
+        b.ks = p->getCheck<double>("ks", [](double v) { return v > 0; }, "a positive roughness height (m)");
+        b.bed = p->getOrDefault<double>("bed", 0.0);
+    }
+    else if (d.found("velocityProfile"))
+        d.fatalExpects("velocityProfile", "a sub-dictionary { type logLaw; a ..; b ..; ks ..; }");
     return b;
 }
 
@@ -52,6 +63,11 @@ void FluidBlock::fill(ParticleSet& fluid, const SceneParameters& scene) const
                 q.x = dvec(min.x + (i + 0.5) * dx, scene.dimension == 3 ? min.y + (j + 0.5) * dx : 0.0,
                            min.z + (k + 0.5) * dx);
                 q.U = rvec(velocity);
+                if (logLaw)
+                {
+                    const double z = std::max(q.x.z - bed, 1e-12);
+                    q.U.x = real(std::max(0.0, a * std::log(z / ks) + b));
+                }
                 const double p = std::max(0.0, scene.rho0 * (-scene.g.z) * (freeSurface - q.x.z));
                 q.rho = real(eos.density(p));
                 q.p = real(p);

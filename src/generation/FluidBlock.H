@@ -2,6 +2,9 @@
 // spacing dx (particle centres at (i + 1/2) dx from the lower corner), with an
 // initial velocity and a hydrostatic density below a free-surface level:
 //   p = rho0 (-g_z) (zs - z),  rho = rho0 (1 + p/B)^(1/gamma)   (Tait, Eq. 5)
+// A channel block may start from the design's log-law profile instead of a
+// uniform velocity, so that a run starts near equilibrium:
+//   velocityProfile { type logLaw; a $a; b $b; ks $ks; bed 0; }
 #pragma once
 
 #include "ParticleSet.H"
@@ -20,6 +23,10 @@ struct FluidBlock
     dvec min, max;
     dvec velocity;
     double freeSurface = 0;   //!< z of the free surface for the hydrostatic density
+    //- Optional initial log-law profile along x over the bed z = bed (Eq. 19):
+    //  u(z) = max(0, a ln((z - bed)/ks) + b), replacing velocity.x.
+    bool logLaw = false;
+    double a = 0, b = 0, ks = 0, bed = 0;
     const Dictionary* dict = nullptr;   //!< where it was defined (for messages)
 
     //- Read `name { type box; min (..); max (..); velocity (..); freeSurface z; }`.

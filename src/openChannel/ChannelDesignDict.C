@@ -239,6 +239,13 @@ std::string designDictText(const ChannelDesign& d)
     num("Fr", d.Fr, "Froude number V/sqrt(g H) (-)");
     num("n", d.n, "Manning n (s/m^(1/3))");
     num("ks", d.ks, "Nikuradse roughness (m), Eq. 15");
+    {
+        // Gravity tilted by the slope for a streamwise-periodic channel (physics.md §5):
+        // g (g sin(theta), 0, -g cos(theta)), tan(theta) = S0; the bed is the plane z = 0.
+        const double theta = std::atan(in.S0);
+        line("gChannel", "(" + exact(gravity * std::sin(theta)) + " 0 " + exact(-gravity * std::cos(theta)) + ")",
+             "tilted gravity for constant/g (m/s^2)");
+    }
 
     os << "\n// Discretisation\n";
     num("alpha", d.alpha, "artificial viscosity coefficient (-), Eq. 3");
@@ -246,6 +253,10 @@ std::string designDictText(const ChannelDesign& d)
     num("Da", d.Da, "discretisation number dx/H (-), Eq. 18");
     num("dx", d.dx, "fluid particle spacing (m)");
     num("dxc", d.dxc, "boundary particle spacing 0.4 dx (m)");
+    // For blockParticlesDict: a fluid box from z = dx/2 to H + dx/2 holds a whole
+    // number of layers whose volume depth is H, the first layer at r0 = dx above the bed.
+    num("fluidBottom", 0.5 * d.dx, "fluid box bottom dx/2 (m)");
+    num("fluidTop", d.H + 0.5 * d.dx, "fluid box top H + dx/2 (m)");
 
     os << "\n// Velocity profile v(z) = a ln(z/ks) + b, Eq. 19\n";
     num("a", d.a, "profile slope (m/s), Eq. 28");

@@ -3,4 +3,4 @@
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.C)
 add_library(sphFoamSolver STATIC ${sources})
 target_include_directories(sphFoamSolver PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(sphFoamSolver PUBLIC sphFoamSph sphFoamParticles sphFoamIO OpenMP::OpenMP_CXX)
+target_link_libraries(sphFoamSolver PUBLIC sphFoamSph sphFoamParticles sphFoamIO sphFoamPostProcessing OpenMP::OpenMP_CXX)

@@ -116,16 +116,20 @@ void SceneParameters::readSchemes(const Dictionary& s)
         densityDiffusion = s.getWord("densityDiffusion", densityDiffusions());
 }
 
-void SceneParameters::readBoundaries(const Dictionary& b)
+void SceneParameters::readBoundaries(const Dictionary& b, const std::vector<std::string>& names)
 {
+    // Only the patches blockParticles made are read, in its numbering: other
+    // entries (an #include'd design, say) are not patches.
     patches.clear();
-    for (const Entry& e : b.entries())
+    for (const std::string& name : names)
     {
-        if (e.keyword() == "FoamFile") continue;
-        if (!e.isDict()) b.fatalExpects(e.keyword(), "a patch sub-dictionary { type lennardJones; d0 10; ... }");
-        const Dictionary& p = e.dict();
+        if (!b.found(name))
+            b.fatal(name, "is a patch of constant/domain but has no entry here (expected " + name
+                          + " { type lennardJones; d0 10; ... })");
+        if (!b.isDict(name)) b.fatalExpects(name, "a patch sub-dictionary { type lennardJones; d0 10; ... }");
+        const Dictionary& p = b.subDict(name);
         BoundaryPatch patch;
-        patch.name = e.keyword();
+        patch.name = name;
         patch.type = p.getWord("type", {"lennardJones"});
         patch.d0 = p.getCheck<double>("d0", positive, "a positive strength (m^2/s^2), about g H");
         patch.p1 = p.found("p1") ? p.getCheck<int>("p1", [](int v) { return v > 0; }, "a positive integer exponent") : 4;
@@ -153,6 +157,7 @@ void SceneParameters::readDomain(const Dictionary& d)
     dimension = d.getCheck<int>("dimension", [](int v) { return v == 2 || v == 3; }, "2 or 3");
     dx = d.getCheck<double>("dx", positive, "a positive particle spacing (m)");
     dxc = d.getCheck<double>("dxc", positive, "a positive boundary particle spacing (m)");
+    patchNames = d.getOrDefault<std::vector<std::string>>("patches", {});
     lower = d.get<dvec>("lower");
     upper = d.get<dvec>("upper");
     const auto axes = d.getOrDefault<std::vector<std::string>>("periodic", {});
@@ -172,7 +177,7 @@ SceneParameters SceneParameters::read(const std::filesystem::path& caseDir)
     s.readDomain(readRequired(caseDir / "constant" / "domain"));
     s.readTransport(caseDir);
     s.readSchemes(readRequired(caseDir / "system" / "sphSchemes"));
-    s.readBoundaries(readRequired(caseDir / "constant" / "boundaryProperties"));
+    s.readBoundaries(readRequired(caseDir / "constant" / "boundaryProperties"), s.patchNames);
     return s;
 }
 } // namespace sphFoam

@@ -38,6 +38,7 @@ struct SceneParameters
     double dx = 0, dxc = 0;
     dvec lower, upper;
     std::array<bool, 3> periodic{false, false, false};
+    std::vector<std::string> patchNames;   //!< boundary patches, numbered as blockParticles did
 
     // system/sphSchemes
     std::string kernel = "gaussian";
@@ -79,7 +80,8 @@ struct SceneParameters
     //- Read only the physical constants (transportProperties, g) - for blockParticles.
     void readTransport(const std::filesystem::path& caseDir);
     void readSchemes(const Dictionary& sphSchemes);
-    void readBoundaries(const Dictionary& boundaryProperties);
+    //- The patches named (in constant/domain's order, = the boundary particles' patch ids).
+    void readBoundaries(const Dictionary& boundaryProperties, const std::vector<std::string>& names);
     void readDomain(const Dictionary& domain);
 };
 

@@ -1,6 +1,7 @@
 #include "SphRun.H"
 
 #include "Integrator.H"
+#include "FunctionObject.H"
 #include "ParticleFields.H"
 
 #include "Time/Time.H"
@@ -19,25 +20,6 @@ namespace sphFoam
 {
 namespace
 {
-//- Order the patches as blockParticles numbered them (constant/domain), and
-//  insist that boundaryProperties describes each.
-void matchPatches(SceneParameters& scene, const std::filesystem::path& caseDir)
-{
-    const auto domainFile = caseDir / "constant" / "domain";
-    const Dictionary domain = Dictionary::read(domainFile);
-    const auto names = domain.getOrDefault<std::vector<std::string>>("patches", {});
-    std::vector<BoundaryPatch> ordered;
-    for (const auto& n : names)
-    {
-        const int i = scene.patchIndex(n);
-        if (i < 0)
-            throw FatalError((caseDir / "constant" / "boundaryProperties").string() + ": patch '" + n
-                             + "' (listed in " + domainFile.string() + ") has no entry");
-        ordered.push_back(scene.patches[i]);
-    }
-    scene.patches = ordered;
-}
-
 void printScene(const SceneParameters& s, const Backend& b, const Integrator& integ, std::size_t nFluid,
                 std::size_t nBoundary)
 {
@@ -60,8 +42,14 @@ void printScene(const SceneParameters& s, const Backend& b, const Integrator& in
     if (!any) std::cout << " none";
     std::cout << "\n";
     for (const auto& p : s.patches)
+    {
         std::cout << "    patch " << p.name << ": " << p.type << " d0 " << p.d0 << " p1 " << p.p1 << " p2 " << p.p2
-                  << " r0 " << p.r0 << "\n";
+                  << " r0 " << p.r0;
+        if (p.friction)
+            std::cout << ", Boundary Friction Force C_rough " << p.Crough << " (within "
+                      << (p.frictionRange == "kernel" ? "the kernel support" : "r0") << ")";
+        std::cout << "\n";
+    }
     std::cout << "    instantiation " << b.name() << ", " << omp_get_max_threads() << " thread(s), precision "
               << realName() << "\n"
               << std::endl;
@@ -73,7 +61,6 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory)
     const auto& caseDir = args.caseDir();
     Time time(caseDir);
     SceneParameters scene = SceneParameters::read(caseDir);
-    matchPatches(scene, caseDir);
 
     const std::string start = time.startTimeName();
     std::cout << "Create time: " << time.describe() << "\n" << std::endl;
@@ -128,6 +115,25 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory)
         return time.deltaT();
     };
 
+    std::vector<std::unique_ptr<FunctionObject>> functions;
+    if (!args.found("noFunctionObjects"))
+        functions = readFunctionObjects(time.controlDict(),
+            FunctionObjectContext{caseDir, start, scene.dimension, scene.lower, scene.upper, scene.periodic});
+    ParticleSet sampled;
+    auto runFunctions = [&]() {
+        bool downloaded = false;
+        for (auto& f : functions)
+        {
+            if (!f->due(time.value())) continue;
+            if (!downloaded) { backend->download(sampled); downloaded = true; }
+            f->sample(time.value(), sampled);
+        }
+        for (auto& f : functions)
+            if (f->stopRequested()) { std::cout << f->reason() << std::endl; return true; }
+        return false;
+    };
+    runFunctions();
+
     const double logInterval = time.controlDict().getOrDefault<double>("logInterval", 5.0);
     const double loopStart = elapsedClockTime();
     double lastLog = loopStart;
@@ -159,11 +165,13 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory)
             lastLogStep = summary.steps;
         }
 
-        if (time.writeTime())
+        const bool stop = runFunctions();
+        if (time.writeTime() || stop)
         {
             write();
             time.readIfModified();
         }
+        if (stop) break;
     }
 
     summary.loopSeconds = elapsedClockTime() - loopStart;

@@ -1,0 +1,36 @@
+// steadyState: watches the discharge q and the depth H of a streamwise-periodic
+// channel and ends the run once both change less than `tolerance` (relative:
+// (max - min)/mean) over the last `window` seconds (the paper ran "until outflow
+// equals inflow" by hand). Writes postProcessing/<name>/<startTime>/steadyState.dat.
+//
+//   steady { type steadyState; interval 0.5; window 10; tolerance 0.005; minTime 0; }
+#pragma once
+
+#include "FunctionObject.H"
+
+#include "postProcessing/TableFile.H"
+
+#include <deque>
+#include <memory>
+
+namespace sphFoam
+{
+class SteadyState final : public FunctionObject
+{
+public:
+    SteadyState(const std::string& name, const Dictionary& dict, const FunctionObjectContext& context);
+    bool stopRequested() const override { return converged_; }
+    std::string reason() const override { return reason_; }
+
+private:
+    void execute(double t, const ParticleSet& fluid) override;
+
+    double window_, tolerance_, minTime_;
+    double length_, width_;
+    struct Sample { double t, q, H; };
+    std::deque<Sample> samples_;
+    std::unique_ptr<io::TableWriter> table_;
+    bool converged_ = false;
+    std::string reason_;
+};
+} // namespace sphFoam
