@@ -170,3 +170,69 @@ TEST(FluidPair, diffusionIsConservative)
     EXPECT_LT(rA.drho, real(0));   // the denser particle loses density
     EXPECT_GT(rB.drho, real(0));
 }
+
+// The symmetric evaluation (both: the pair once, into A and B) against two gather
+// calls, (A, B, r) and (B, A, -r), for each density diffusion (Fourtakas with a
+// gravity not along r: its hydrostatic term changes sign with r), approaching
+// and separating pairs, unequal masses and densities. The two forms share their
+// arithmetic, so they agree to float rounding (contraction may differ).
+namespace
+{
+template<class Diffusion>
+void checkBothAgainstGather(const Diffusion& diffusion)
+{
+    const double h = 0.05;
+    using Pair = FluidPair<WendlandC2Kernel<3>, MonaghanArtificialViscosity, Diffusion>;
+    const Pair pair{WendlandC2Kernel<3>(h), MonaghanArtificialViscosity(0.05, 0.1, h), diffusion};
+    int approaching = 0;
+    for (int i = 0; i < 40; ++i)
+    {
+        const double a = 0.37 * i, b = 0.23 * i;
+        const double d = (0.05 + 0.048 * i) * h;   // up to 1.92 h < 2 h
+        const rvec r(real(d * std::cos(a) * std::cos(b)), real(d * std::sin(b)), real(d * std::sin(a) * std::cos(b)));
+        const real r2 = magSqr(r);
+        ASSERT_LT(r2, pair.kernel.support2());
+        const FluidPoint A = point(rvec(real(0.3 * std::sin(i)), real(0.1), real(-0.2)), 1000.0 + 0.3 * i, 1.25e-4);
+        const FluidPoint B = point(rvec(real(-0.1), real(0.2 * std::cos(i)), real(0.25 * std::cos(3 * i))),
+                                   1004.0 - 0.4 * i, 1.6e-4);
+        if (dot(A.v - B.v, r) < 0) ++approaching;
+        FluidRates gA, gB, sA, sB;
+        pair(A, B, r, r2, gA);
+        pair(B, A, -r, r2, gB);
+        pair.both(A, B, r, r2, sA, sB);
+        const auto same = [&](const FluidRates& g, const FluidRates& s)
+        {
+            const double scale = magD(g.acc);
+            ASSERT_GT(scale, 0.0);
+            for (int c = 0; c < 3; ++c) EXPECT_NEAR(s.acc[c], g.acc[c], 1e-6 * scale) << "i=" << i << " c=" << c;
+            EXPECT_NEAR(s.drho, g.drho, 1e-6 * std::abs(double(g.drho)) + 1e-12) << "i=" << i;
+            EXPECT_EQ(s.muMax, g.muMax);
+            EXPECT_EQ(s.pairs, 1u);
+        };
+        same(gA, sA);
+        same(gB, sB);
+        // Newton's third law on the symmetric result itself.
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(double(A.m) * sA.acc[c] + double(B.m) * sB.acc[c], 0.0, 1e-6 * double(A.m) * magD(sA.acc));
+    }
+    EXPECT_GT(approaching, 5);
+    EXPECT_LT(approaching, 35);
+}
+} // namespace
+
+TEST(FluidPair, bothMatchesTwoGatherCalls)
+{
+    const double h = 0.05, cs = 20;
+    {
+        SCOPED_TRACE("none");
+        checkBothAgainstGather(NoDensityDiffusion());
+    }
+    {
+        SCOPED_TRACE("molteniColagrossi");
+        checkBothAgainstGather(DensityDiffusionMolteniColagrossi2009(0.1, h, cs));
+    }
+    {
+        SCOPED_TRACE("fourtakas");
+        checkBothAgainstGather(DensityDiffusionFourtakas2019(0.1, h, cs, 1000, dvec(0.8, -1.5, -9.81)));
+    }
+}

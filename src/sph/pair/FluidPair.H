@@ -1,5 +1,7 @@
 // The physics of one fluid-fluid pair, HOOMD-evaluator style: a small struct of
-// constants, one method that adds the pair's contribution to A's accumulators.
+// constants; terms() computes what the two particles share, addTo() applies it
+// to one side. The gather loop (operator(): A's rates only) and the symmetric
+// loop (both(): the pair once, A and B) call the same code.
 // Composes the kernel, the viscosity model and the density diffusion chosen
 // by the case (template parameters: a term that is off compiles out).
 //
@@ -32,6 +34,17 @@ struct FluidRates
     unsigned pairs = 0;  //!< neighbours within the support (for GPIPS)
 };
 
+//- What a pair A, B shares (r = x_A - x_B); each side's rates follow from it
+//  with the other particle's mass and volume (FluidPair::addTo).
+struct PairTerms
+{
+    real F;       //!< grad_A W_AB = F r_AB (grad_B W_BA = -F r_AB)
+    real vr;      //!< v_AB . r_AB = v_BA . r_BA
+    real C;       //!< (P_A + P_B + Pi_AB) F
+    real D;       //!< density diffusion: D V_B for A, -D V_A for B
+    real muAbs;   //!< |mu_AB|
+};
+
 template<class Kernel, class Viscosity, class Diffusion>
 struct FluidPair
 {
@@ -39,25 +52,54 @@ struct FluidPair
     Viscosity viscosity;
     Diffusion diffusion;
 
-    //- r = x_A - x_B, r2 = |r|^2 with 0 < r2 < support2.
-    SPH_HD void operator()(const FluidPoint& A, const FluidPoint& B, const rvec& r, real r2, FluidRates& out) const
+    //- The shared pieces of the pair; r = x_A - x_B, r2 = |r|^2 < support2.
+    SPH_HD PairTerms terms(const FluidPoint& A, const FluidPoint& B, const rvec& r, real r2) const
     {
-        const real F = kernel.gradFactor(r2);
-        const rvec vAB = A.v - B.v;
-        const real vr = dot(vAB, r);
+        PairTerms t;
+        t.F = kernel.gradFactor(r2);
+        t.vr = dot(A.v - B.v, r);
         const real r2eta = r2 + viscosity.eta2;
         const real rhoSum = A.rho + B.rho;
         const real inv = real(1) / (r2eta * rhoSum);
         const real invR2eta = inv * rhoSum;
-        const real mu = viscosity.muFromInverse(vr, invR2eta);
+        const real mu = viscosity.muFromInverse(t.vr, invR2eta);
         const real Pi = viscosity.PiFromMu(mu, A.c + B.c, inv * r2eta);
-        const real s = -B.m * (A.P + B.P + Pi) * F;
-        out.acc += s * r;
-        out.drho += B.m * vr * F;
-        if constexpr (Diffusion::enabled) out.drho += diffusion.rate(A.rho, B.rho, B.V, r, F * r2 * invR2eta);
-        const real muAbs = mu < 0 ? -mu : mu;
-        out.muMax = muAbs > out.muMax ? muAbs : out.muMax;
+        t.C = (A.P + B.P + Pi) * t.F;
+        // Every diffusion term is D_AB V_B, linear in V_B, with D_BA = -D_AB
+        // (rho_B - rho_A and, Fourtakas, g . r_BA change sign with the swap):
+        // the rate at unit volume is the part both sides share.
+        t.D = Diffusion::enabled ? diffusion.rate(A.rho, B.rho, real(1), r, t.F * r2 * invR2eta) : real(0);
+        t.muAbs = mu < 0 ? -mu : mu;
+        return t;
+    }
+
+    //- Add the pair's contribution to one side: side = +1 for A (other = B,
+    //  pair vector r = r_AB), -1 for B (other = A, pair vector r_BA = -r):
+    //    acc  += -m_other C r_side = -side m_other C r
+    //    drho += m_other vr F + side D V_other
+    SPH_HD static void addTo(const PairTerms& t, real side, const FluidPoint& other, const rvec& r, FluidRates& out)
+    {
+        out.acc += (-side * other.m * t.C) * r;
+        out.drho += other.m * t.vr * t.F;
+        if constexpr (Diffusion::enabled) out.drho += side * t.D * other.V;
+        out.muMax = t.muAbs > out.muMax ? t.muAbs : out.muMax;
         ++out.pairs;
+    }
+
+    //- Gather: add the pair's contribution to A's rates. r = x_A - x_B,
+    //  r2 = |r|^2 < support2 (the back ends skip A itself).
+    SPH_HD void operator()(const FluidPoint& A, const FluidPoint& B, const rvec& r, real r2, FluidRates& out) const
+    {
+        addTo(terms(A, B, r, r2), real(1), B, r, out);
+    }
+
+    //- Symmetric (Newton's third law): the pair once, into both A's and B's rates.
+    SPH_HD void both(const FluidPoint& A, const FluidPoint& B, const rvec& r, real r2, FluidRates& outA,
+                     FluidRates& outB) const
+    {
+        const PairTerms t = terms(A, B, r, r2);
+        addTo(t, real(1), B, r, outA);
+        addTo(t, real(-1), A, r, outB);
     }
 };
 } // namespace sphFoam
