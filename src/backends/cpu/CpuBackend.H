@@ -1,6 +1,8 @@
-// The OpenMP back end: loops over fluid particles (gather, one particle per
-// iteration, no atomics) and their candidate neighbours from the cell lists,
-// calling the SPH_HD pair evaluators of src/sph. Template over the scene's
+// The OpenMP back end: the fluid-fluid pairs once each over a half stencil of
+// cells (Newton's third law, per-thread sums, no atomics), then a loop over
+// fluid particles for the boundary terms, calling the SPH_HD pair evaluators of
+// src/sph. A gather form of the fluid loop (full stencil, as the CUDA back end
+// runs it) is kept for tests. Template over the scene's
 // options; the factory (CpuBackendFactory.C) picks one instantiation.
 #pragma once
 
@@ -8,6 +10,7 @@
 #include "solver/SceneParameters.H"
 
 #include "CellList.H"
+#include "HalfStencil.H"
 #include "ParticleSet.H"
 
 #include "sph/boundary/LennardJonesMonaghan1994.H"
@@ -56,7 +59,18 @@ public:
              + "," + Friction::name + ">";
     }
 
-    StepLimits evaluate() override
+    //- The fluid-fluid loop of a force evaluation:
+    //  symmetric  each unordered pair once over the half stencil (HalfStencil.H),
+    //             added to both particles (Newton's third law): half the pair
+    //             evaluations. The run's loop.
+    //  gather     each particle over its full stencil, adding to itself only: the
+    //             CUDA back end's form, kept to test the symmetric loop against.
+    //  Same rates up to float summation order, same pair counts.
+    enum class PairLoop { symmetric, gather };
+
+    StepLimits evaluate() override { return evaluate(PairLoop::symmetric); }
+
+    StepLimits evaluate(PairLoop loop)
     {
         const int n = int(fluid_.size());
         fluidCells_.build(fluid_.x, grid_);
@@ -71,65 +85,15 @@ public:
             points_[i] = FluidPoint{fluid_.U[i], rho, p / (rho * rho), eos_.soundSpeed(rho), m, m / rho};
         }
 
-        StepLimits limits;
-        const real support2 = pair_.kernel.support2();
-        const int* sorted = fluidCells_.sorted().data();
-        const int* bsorted = boundaryCells_.sorted().data();
-
-        #pragma omp parallel
-        {
-            StepLimits local;
-            #pragma omp for schedule(static) nowait
-            for (int i = 0; i < n; ++i)
-            {
-                const dvec xi = fluid_.x[i];
-                const FluidPoint A = points_[i];
-                FluidRates rates;
-                fluidCells_.forEachNeighbourRange(xi, [&](int begin, int end, const dvec& shift)
-                {
-                    const dvec xs = xi - shift;
-                    for (int k = begin; k < end; ++k)
-                    {
-                        const int j = sorted[k];
-                        const rvec r(xs - fluid_.x[j]);
-                        const real r2 = magSqr(r);
-                        if (r2 < support2 && j != i) pair_(A, points_[j], r, r2, rates);
-                    }
-                });
-
-                rvec acc = rates.acc + g_;
-                unsigned touched = 0;   // friction patches this particle interacts with
-                boundaryCells_.forEachNeighbourRange(xi, [&](int begin, int end, const dvec& shift)
-                {
-                    const dvec xs = xi - shift;
-                    for (int k = begin; k < end; ++k)
-                    {
-                        const int j = bsorted[k];
-                        const rvec r(xs - boundaryX_[j]);
-                        const real r2 = magSqr(r);
-                        const int patch = boundaryPatch_[j];
-                        if (r2 < ljRange2_) acc += lj_[patch].factor(r2) * r;
-                        if constexpr (Friction::enabled)
-                            if (friction_.touches(patch, r2)) touched |= 1u << patch;
-                    }
-                });
-                if constexpr (Friction::enabled)
-                    if (touched) acc += friction_.acceleration(A.v, touched);
-
-                acc_[i] = acc;
-                drho_[i] = rates.drho;
-                local.maxAcc = std::max(local.maxAcc, double(magSqr(acc)));
-                local.maxMu = std::max(local.maxMu, double(rates.muMax));
-                local.maxSpeed = std::max(local.maxSpeed, double(magSqr(A.v)));
-                local.pairs += rates.pairs;
-            }
-            #pragma omp critical
-            limits.combine(local);
-        }
+        StepLimits limits = loop == PairLoop::symmetric ? evaluateSymmetric() : evaluateGather();
         limits.maxAcc = std::sqrt(limits.maxAcc);
         limits.maxSpeed = std::sqrt(limits.maxSpeed);
         return limits;
     }
+
+    //- The rates of the last evaluation, by particle index (for tests).
+    const std::vector<rvec>& acceleration() const { return acc_; }
+    const std::vector<real>& densityRate() const { return drho_; }
 
     void saveState() override
     {
@@ -196,6 +160,145 @@ public:
     std::size_t countOutside() const override { return grid_.countOutside(fluid_.x); }
 
 private:
+    //- Gather: particle i's fluid neighbours over the full stencil, one
+    //  iteration per particle, no shared writes.
+    StepLimits evaluateGather()
+    {
+        const int n = int(fluid_.size());
+        const real support2 = pair_.kernel.support2();
+        const int* sorted = fluidCells_.sorted().data();
+        StepLimits limits;
+        #pragma omp parallel
+        {
+            StepLimits local;
+            #pragma omp for schedule(static) nowait
+            for (int i = 0; i < n; ++i)
+            {
+                const dvec xi = fluid_.x[i];
+                const FluidPoint A = points_[i];
+                FluidRates rates;
+                fluidCells_.forEachNeighbourRange(xi, [&](int begin, int end, const dvec& shift)
+                {
+                    const dvec xs = xi - shift;
+                    for (int k = begin; k < end; ++k)
+                    {
+                        const int j = sorted[k];
+                        const rvec r(xs - fluid_.x[j]);
+                        const real r2 = magSqr(r);
+                        if (r2 < support2 && j != i) pair_(A, points_[j], r, r2, rates);
+                    }
+                });
+                finishParticle(i, rates, local);
+            }
+            #pragma omp critical
+            limits.combine(local);
+        }
+        return limits;
+    }
+
+    //- Symmetric: each unordered pair once, over sorted positions k (static
+    //  schedule). A pair's contribution to j may belong to another thread's
+    //  particle, so each thread sums into its own per-particle array (no
+    //  atomics, no races); a second pass adds the threads' arrays up per
+    //  particle, then runs the boundary terms and the limits.
+    StepLimits evaluateSymmetric()
+    {
+        const int n = int(fluid_.size());
+        StepLimits limits;
+        #pragma omp parallel
+        {
+            #pragma omp single
+            threadRates_.resize(std::size_t(omp_get_num_threads()));   // (implicit barrier)
+            std::vector<FluidRates>& mine = threadRates_[std::size_t(omp_get_thread_num())];
+            mine.assign(std::size_t(n), FluidRates());   // keeps its capacity
+
+            #pragma omp for schedule(static)
+            for (int k = 0; k < n; ++k) addHalfStencilPairs(k, mine);
+            // (implicit barrier: every thread's sums are complete)
+
+            const int nt = int(threadRates_.size());
+            StepLimits local;
+            #pragma omp for schedule(static) nowait
+            for (int i = 0; i < n; ++i)
+            {
+                FluidRates rates;
+                for (int t = 0; t < nt; ++t) add(threadRates_[std::size_t(t)][std::size_t(i)], rates);
+                finishParticle(i, rates, local);
+            }
+            #pragma omp critical
+            limits.combine(local);
+        }
+        return limits;
+    }
+
+    //- The pairs of the particle at sorted position k with its half-stencil
+    //  candidates, into both particles' sums of this thread. i's own sums stay
+    //  in registers until the end.
+    void addHalfStencilPairs(int k, std::vector<FluidRates>& sums) const
+    {
+        const real support2 = pair_.kernel.support2();
+        const int* sorted = fluidCells_.sorted().data();
+        const int i = sorted[k];
+        const dvec xi = fluid_.x[i];
+        const FluidPoint A = points_[i];
+        FluidRates rates;
+        forEachHalfNeighbourRange(fluidCells_.grid(), fluidCells_.cellStart().data(), xi, k,
+            [&](int begin, int end, const dvec& shift)
+            {
+                const dvec xs = xi - shift;
+                for (int m = begin; m < end; ++m)
+                {
+                    const int j = sorted[m];
+                    const rvec r(xs - fluid_.x[j]);
+                    const real r2 = magSqr(r);
+                    if (r2 < support2) pair_.both(A, points_[j], r, r2, rates, sums[std::size_t(j)]);
+                }
+            });
+        add(rates, sums[std::size_t(i)]);
+    }
+
+    static void add(const FluidRates& a, FluidRates& sum)
+    {
+        sum.acc += a.acc;
+        sum.drho += a.drho;
+        sum.muMax = std::max(sum.muMax, a.muMax);
+        sum.pairs += a.pairs;
+    }
+
+    //- After the fluid pairs: gravity, the boundary terms (gather over the
+    //  static boundary set), the stored rates and the step limits of particle i.
+    void finishParticle(int i, const FluidRates& rates, StepLimits& local)
+    {
+        const int* bsorted = boundaryCells_.sorted().data();
+        const dvec xi = fluid_.x[i];
+        const rvec v = points_[i].v;
+        rvec acc = rates.acc + g_;
+        unsigned touched = 0;   // friction patches this particle interacts with
+        boundaryCells_.forEachNeighbourRange(xi, [&](int begin, int end, const dvec& shift)
+        {
+            const dvec xs = xi - shift;
+            for (int k = begin; k < end; ++k)
+            {
+                const int j = bsorted[k];
+                const rvec r(xs - boundaryX_[j]);
+                const real r2 = magSqr(r);
+                const int patch = boundaryPatch_[j];
+                if (r2 < ljRange2_) acc += lj_[patch].factor(r2) * r;
+                if constexpr (Friction::enabled)
+                    if (friction_.touches(patch, r2)) touched |= 1u << patch;
+            }
+        });
+        if constexpr (Friction::enabled)
+            if (touched) acc += friction_.acceleration(v, touched);
+
+        acc_[i] = acc;
+        drho_[i] = rates.drho;
+        local.maxAcc = std::max(local.maxAcc, double(magSqr(acc)));
+        local.maxMu = std::max(local.maxMu, double(rates.muMax));
+        local.maxSpeed = std::max(local.maxSpeed, double(magSqr(v)));
+        local.pairs += rates.pairs;
+    }
+
     //- Apply an update rule to every fluid particle, then wrap periodic positions.
     //  The stored start-of-step position moves with its particle: the RK3 stages
     //  combine x and x0, which must stay on the same side of the periodic seam.
@@ -240,5 +343,6 @@ private:
     std::vector<rvec> acc_;
     std::vector<real> drho_;
     std::vector<FluidPoint> points_;
+    std::vector<std::vector<FluidRates>> threadRates_;   //!< per-thread sums of the symmetric loop
 };
 } // namespace sphFoam

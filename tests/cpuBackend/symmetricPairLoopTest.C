@@ -1,0 +1,193 @@
+// The symmetric fluid-fluid loop (half stencil, each pair once, per-thread sums)
+// against the gather loop (full stencil) on a disturbed lattice with random
+// velocities and densities: 2-D and 3-D, periodic or not (then with a wall),
+// each density diffusion. The rates agree to float summation order, the pair
+// counts exactly; again after a step has moved particles out of cell order,
+// and with 1 and 3 threads (the per-thread sums and their reduction).
+#include "CellList.H"
+#include "CpuBackend.H"
+#include "ParticleSet.H"
+
+#include "sph/densityDiffusion/DensityDiffusion.H"
+#include "sph/kernels/Gaussian.H"
+#include "sph/kernels/WendlandC2.H"
+
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+
+using namespace sphFoam;
+
+namespace
+{
+SceneParameters scene(int dimension, bool periodic, const std::string& diffusion)
+{
+    SceneParameters s;
+    s.dimension = dimension;
+    s.dx = 0.02;
+    s.dxc = 0.02;
+    const int n = dimension == 2 ? 30 : 12;
+    const double L = n * s.dx;
+    // Periodic: the lattice tiles the period; otherwise a box with room around it.
+    s.lower = periodic ? dvec(0, 0, 0) : dvec(-0.1, dimension == 3 ? -0.1 : 0.0, -0.1);
+    s.upper = periodic ? dvec(L, dimension == 3 ? L : 0.0, L) : dvec(L + 0.1, dimension == 3 ? L + 0.1 : 0.0, L + 0.1);
+    s.periodic = {periodic, periodic && dimension == 3, periodic};
+    s.rho0 = 1000;
+    s.cs = 20;
+    s.alpha = 0.1;
+    s.beta = 0.2;
+    s.densityDiffusion = diffusion;
+    s.g = dvec(0.5, 0, -9.81);
+    if (!periodic)
+    {
+        BoundaryPatch wall;
+        wall.name = "wall";
+        wall.r0 = s.dx;
+        s.patches.push_back(wall);
+    }
+    return s;
+}
+
+ParticleSet disturbedLattice(const SceneParameters& s, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const int n = s.dimension == 2 ? 30 : 12;
+    ParticleSet f("fluid");
+    for (int k = 0; k < n; ++k)
+        for (int j = 0; j < (s.dimension == 3 ? n : 1); ++j)
+            for (int i = 0; i < n; ++i)
+            {
+                Particle q;
+                const double y = s.dimension == 3 ? (j + 0.5 + 0.25 * u(rng)) * s.dx : 0.0;
+                q.x = dvec((i + 0.5 + 0.25 * u(rng)) * s.dx, y, (k + 0.5 + 0.25 * u(rng)) * s.dx);
+                q.U = rvec(real(0.5 * u(rng)), real(s.dimension == 3 ? 0.5 * u(rng) : 0.0), real(0.5 * u(rng)));
+                q.rho = real(s.rho0 + 3 * u(rng));
+                q.mass = real(s.rho0 * std::pow(s.dx, s.dimension));
+                q.id = std::int64_t(f.size());
+                f.push_back(q);
+            }
+    return f;
+}
+
+//- A row (2-D) or layer (3-D) of wall particles just below the fluid.
+ParticleSet wall(const SceneParameters& s)
+{
+    ParticleSet b("boundary");
+    if (!s.patches.empty())
+    {
+        const int n = s.dimension == 2 ? 60 : 24;
+        for (int j = 0; j < (s.dimension == 3 ? n : 1); ++j)
+            for (int i = 0; i < n; ++i)
+            {
+                Particle q;
+                q.x = dvec((i + 0.5) * 0.5 * s.dx, s.dimension == 3 ? (j + 0.5) * 0.5 * s.dx : 0.0, -0.5 * s.dx);
+                q.patch = 0;
+                b.push_back(q);
+            }
+    }
+    return b;
+}
+
+double maxMag(const std::vector<rvec>& a)
+{
+    double m = 0;
+    for (const rvec& v : a) m = std::max(m, std::sqrt(double(magSqr(v))));
+    return m;
+}
+
+double maxAbs(const std::vector<real>& a)
+{
+    double m = 0;
+    for (real v : a) m = std::max(m, std::abs(double(v)));
+    return m;
+}
+
+template<class Backend>
+void compareLoops(Backend& b)
+{
+    using Loop = typename Backend::PairLoop;
+    for (int threads : {1, 3})
+    {
+        SCOPED_TRACE(std::to_string(threads) + " threads");
+        omp_set_num_threads(threads);
+        const StepLimits g = b.evaluate(Loop::gather);
+        const std::vector<rvec> accG = b.acceleration();
+        const std::vector<real> drhoG = b.densityRate();
+        const StepLimits sym = b.evaluate(Loop::symmetric);
+        const std::vector<rvec>& accS = b.acceleration();
+        const std::vector<real>& drhoS = b.densityRate();
+
+        EXPECT_GT(g.pairs, 0u);
+        EXPECT_EQ(sym.pairs, g.pairs) << "neighbours within the support, summed over the particles";
+        const double aScale = maxMag(accG), dScale = maxAbs(drhoG);
+        ASSERT_GT(aScale, 0.0);
+        ASSERT_GT(dScale, 0.0);
+        double aErr = 0, dErr = 0;
+        for (std::size_t i = 0; i < accG.size(); ++i)
+        {
+            aErr = std::max(aErr, std::sqrt(double(magSqr(accS[i] - accG[i]))));
+            dErr = std::max(dErr, std::abs(double(drhoS[i]) - double(drhoG[i])));
+        }
+        std::printf("[symmetric vs gather] %d threads: max |diff| / max |value|: acc %.2e, drho %.2e\n", threads,
+                    aErr / aScale, dErr / dScale);
+        EXPECT_LT(aErr, 1e-5 * aScale) << "acceleration, scale " << aScale;
+        EXPECT_LT(dErr, 1e-5 * dScale) << "density rate, scale " << dScale;
+        EXPECT_NEAR(sym.maxAcc, g.maxAcc, 1e-5 * g.maxAcc);
+        EXPECT_NEAR(sym.maxMu, g.maxMu, 1e-5 * g.maxMu);
+        EXPECT_EQ(sym.maxSpeed, g.maxSpeed);
+    }
+    omp_set_num_threads(omp_get_num_procs());
+}
+
+template<int Dim, class Kernel, class Diffusion>
+void check(bool periodic, const std::string& diffusionName, const Diffusion& diffusion)
+{
+    SCOPED_TRACE(std::to_string(Dim) + "-D, " + (periodic ? "periodic, " : "walled, ") + diffusionName);
+    const SceneParameters s = scene(Dim, periodic, diffusionName);
+    using B = CpuBackend<Dim, Kernel, Diffusion, NoFriction>;
+    typename B::Pair pair{Kernel(s.h()), MonaghanArtificialViscosity(s.alpha, s.beta, s.h()), diffusion};
+    B backend(s, pair, NoFriction(), disturbedLattice(s, 11u + Dim), wall(s));
+    compareLoops(backend);
+
+    // One Euler step moves particles by up to ~dx: the set is no longer in cell
+    // order (sorted() is a permutation), and periodic ones cross the seams.
+    backend.evaluate();
+    backend.saveState();
+    backend.verletStep(0.03, true);
+    ParticleSet moved;
+    backend.download(moved);
+    CellList cl;
+    cl.build(moved.x, CellGrid(s.lower, s.upper, s.interactionRadius(), Dim, s.periodic));
+    EXPECT_FALSE(cl.inCellOrder());
+    SCOPED_TRACE("after a step");
+    compareLoops(backend);
+}
+
+template<int Dim, class Kernel>
+void checkAll(bool periodic)
+{
+    const SceneParameters s = scene(Dim, periodic, "none");
+    check<Dim, Kernel>(periodic, "none", NoDensityDiffusion());
+    check<Dim, Kernel>(periodic, "molteniColagrossi", DensityDiffusionMolteniColagrossi2009(s.delta, s.h(), s.cs));
+    check<Dim, Kernel>(periodic, "fourtakas", DensityDiffusionFourtakas2019(s.delta, s.h(), s.cs, s.rho0, s.g));
+}
+} // namespace
+
+TEST(SymmetricPairLoop, matchesGather2D)
+{
+    checkAll<2, GaussianKernel<2>>(false);
+    checkAll<2, GaussianKernel<2>>(true);
+}
+
+TEST(SymmetricPairLoop, matchesGather3D)
+{
+    checkAll<3, WendlandC2Kernel<3>>(false);
+    checkAll<3, WendlandC2Kernel<3>>(true);
+}
