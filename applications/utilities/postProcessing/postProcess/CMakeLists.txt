@@ -1,0 +1,2 @@
+sphfoam_application(postProcess postProcess.C)
+target_link_libraries(postProcess PRIVATE sphFoamSolver sphFoamPostProcessing)

@@ -1,0 +1,183 @@
+#include "OpenChannelAnalysis.H"
+
+#include "de.H"
+#include "ks.H"
+#include "manning.H"
+#include "openChannelConstants.H"
+
+#include "dictionary/Dictionary.H"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace sphFoam
+{
+namespace
+{
+//- Least-squares fit u = a ln z + c (Eq. 19 with c = b - a ln ks).
+void fitLogLaw(const std::vector<ProfilePoint>& p, double zMin, double zMax, double& a, double& c)
+{
+    std::vector<const ProfilePoint*> used;
+    for (const auto& q : p)
+        if (q.z >= zMin && q.z <= zMax && q.z > 0) used.push_back(&q);
+    a = c = 0;
+    if (used.size() < 2) return;
+    Eigen::MatrixXd A(used.size(), 2);
+    Eigen::VectorXd y(used.size());
+    for (std::size_t i = 0; i < used.size(); ++i)
+    {
+        A(i, 0) = std::log(used[i]->z);
+        A(i, 1) = 1.0;
+        y(i) = used[i]->u;
+    }
+    const Eigen::Vector2d x = A.colPivHouseholderQr().solve(y);
+    a = x(0);
+    c = x(1);
+}
+} // namespace
+
+OpenChannelResult analyseOpenChannel(const ParticleSet& fluid, const OpenChannelInputs& in)
+{
+    OpenChannelResult r;
+    const double area = in.length * in.width;
+    double volume = 0, flux = 0;
+    for (std::size_t i = 0; i < fluid.size(); ++i)
+    {
+        const double V = double(fluid.mass[i]) / double(fluid.rho[i]);
+        volume += V;
+        flux += V * double(fluid.U[i].x);
+    }
+    r.H = volume / area;
+    r.q = flux / area;
+    r.V = r.H > 0 ? r.q / r.H : 0;
+    // 2-D: unit width of a wide channel, Rh = H; 3-D rectangular: B H/(B + 2H) (Eq. 10)
+    r.Rh = in.rectangular ? in.width * r.H / (in.width + 2 * r.H) : r.H;
+    const double g = in.g;
+    r.vstar = std::sqrt(g * r.Rh * in.S0);
+    r.n = r.V > 0 ? openChannel::manningN(r.Rh, in.S0, r.V) : 0;
+    r.ks = r.n > 0 ? openChannel::ksFromNStrickler(r.n) : 0;
+    r.Da = in.dx / r.H;
+    r.CalphaDa = (in.CalphaSlope * in.alpha + in.CalphaIntercept) * r.Da;
+    r.Fr = r.V / std::sqrt(g * r.H);
+
+    // Profile in layers of dx above the bed (volume-weighted means).
+    const int layers = std::max(1, int(std::ceil(r.H / in.dx)));
+    std::vector<double> vol(layers, 0), mom(layers, 0), zsum(layers, 0);
+    for (std::size_t i = 0; i < fluid.size(); ++i)
+    {
+        const int k = int(std::floor(fluid.x[i].z / in.dx));
+        if (k < 0 || k >= layers) continue;
+        const double V = double(fluid.mass[i]) / double(fluid.rho[i]);
+        vol[k] += V;
+        mom[k] += V * double(fluid.U[i].x);
+        zsum[k] += V * fluid.x[i].z;
+    }
+    for (int k = 0; k < layers; ++k)
+        if (vol[k] > 0) r.profile.push_back({zsum[k] / vol[k], mom[k] / vol[k], 0, 0, 0, 0});
+    // nu_t from the shear stress tau/rho = g S0 (H - z) (Eq. 14) and du/dz (Eq. 20)
+    for (std::size_t k = 0; k < r.profile.size(); ++k)
+    {
+        const std::size_t lo = k == 0 ? 0 : k - 1, hi = std::min(k + 1, r.profile.size() - 1);
+        const double dz = r.profile[hi].z - r.profile[lo].z;
+        const double dudz = dz > 0 ? (r.profile[hi].u - r.profile[lo].u) / dz : 0;
+        r.profile[k].nut = std::abs(dudz) > 1e-12 ? g * in.S0 * (r.H - r.profile[k].z) / dudz : 0;
+    }
+
+    double c = 0;
+    fitLogLaw(r.profile, in.fitFrom * r.H, in.fitTo * r.H, r.a, c);
+    r.b = r.ks > 0 ? c + r.a * std::log(r.ks) : 0;
+    r.aOverVstar = r.vstar > 0 ? r.a / r.vstar : 0;
+
+    double dev2 = 0;
+    int nDev = 0;
+    for (auto& p : r.profile)
+    {
+        p.uFit = p.z > 0 ? r.a * std::log(p.z) + c : 0;
+        p.uLogLaw = (p.z > 0 && r.ks > 0) ? r.vstar * (std::log(p.z / r.ks) / openChannel::kappa + 8.5) : 0;   // Eq. 12
+        p.nutParabola = r.a > 0 ? g * in.S0 / r.a * (r.H - p.z) * p.z : 0;                                  // Eq. 21
+        if (p.z >= in.fitFrom * r.H && p.z <= in.fitTo * r.H && r.V > 0)
+        {
+            dev2 += (p.u - p.uLogLaw) * (p.u - p.uLogLaw) / (r.V * r.V);
+            ++nDev;
+        }
+    }
+    r.logLawRmsDeviation = nDev ? std::sqrt(dev2 / nDev) : 0;
+
+    if (in.Crough > 0 && r.a > 0 && r.ks > 0)
+    {
+        try
+        {
+            const double de = openChannel::effectiveDistanceFromCrough(in.Crough, r.a, r.b, r.ks, in.S0, r.H);
+            r.Ce = de / in.dx;
+        }
+        catch (const std::exception&)
+        {
+            r.Ce = 0;   // no solution of Eq. 23 for this profile: reported as 0
+        }
+    }
+
+    // Sections along x
+    if (in.sectionSpacing > 0 && in.length > 0)
+    {
+        const int n = std::max(1, int(std::floor(in.length / in.sectionSpacing + 1e-9)));
+        std::vector<double> sv(n, 0), sq(n, 0), sm(n, 0), smass(n, 0);
+        double x0 = 1e300;
+        for (const auto& x : fluid.x) x0 = std::min(x0, x.x);
+        x0 = std::floor(x0 / in.sectionSpacing) * in.sectionSpacing;
+        for (std::size_t i = 0; i < fluid.size(); ++i)
+        {
+            const int k = int(std::floor((fluid.x[i].x - x0) / in.sectionSpacing));
+            if (k < 0 || k >= n) continue;
+            const double V = double(fluid.mass[i]) / double(fluid.rho[i]);
+            sv[k] += V;
+            sq[k] += V * double(fluid.U[i].x);
+            sm[k] += double(fluid.mass[i]) * double(fluid.U[i].x);
+            smass[k] += double(fluid.mass[i]);
+        }
+        const double sectionArea = in.sectionSpacing * in.width;
+        for (int k = 0; k < n; ++k)
+        {
+            ChannelSection s;
+            s.x = x0 + (k + 0.5) * in.sectionSpacing;
+            s.H = sv[k] / sectionArea;
+            s.q = sq[k] / sectionArea;
+            s.U = sv[k] > 0 ? sq[k] / sv[k] : 0;
+            s.rho = sv[k] > 0 ? smass[k] / sv[k] : 0;
+            s.momentum = sm[k] / sectionArea;
+            r.sections.push_back(s);
+        }
+    }
+    return r;
+}
+
+std::string openChannelSummaryText(const OpenChannelResult& r, const std::string& timeName)
+{
+    std::ostringstream os;
+    os << foamFileHeader("dictionary", "summary", "postProcessing/openChannel/" + timeName).toString() << "\n";
+    auto put = [&](const char* k, double v, const char* c) {
+        std::string kv = std::string(k) + std::string(16 - std::min<std::size_t>(15, std::string(k).size()), ' ')
+                       + formatScalar(v, 8) + ";";
+        if (kv.size() < 36) kv += std::string(36 - kv.size(), ' ');
+        os << kv << "// " << c << "\n";
+    };
+    put("H", r.H, "depth: fluid volume / (L B) (m)");
+    put("V", r.V, "mean velocity q/H (m/s)");
+    put("q", r.q, "discharge per unit width (m^2/s)");
+    put("Rh", r.Rh, "hydraulic radius (m)");
+    put("vstar", r.vstar, "friction velocity sqrt(g Rh S0) (m/s), Eq. 10");
+    put("n", r.n, "Manning n from V, Rh, S0 (Eq. 11)");
+    put("ks", r.ks, "Nikuradse ks from n, Strickler (Eq. 15) (m)");
+    put("a", r.a, "log-law fit slope, u = a ln(z/ks) + b (Eq. 19) (m/s)");
+    put("b", r.b, "log-law fit intercept (m/s)");
+    put("aOverVstar", r.aOverVstar, "a / vstar (1/kappa = 2.5 on the criterion)");
+    put("Ce", r.Ce, "effective distance / dx from Eq. 23 (0: not solvable)");
+    put("Da", r.Da, "dx / H (Eq. 18)");
+    put("CalphaDa", r.CalphaDa, "Calpha Da (kappa = 0.4 on the criterion, Eq. 30)");
+    put("Fr", r.Fr, "Froude number V / sqrt(g H)");
+    put("logLawRms", r.logLawRmsDeviation, "RMS of (u - u_logLaw)/V over the fit range (Eq. 12)");
+    return os.str();
+}
+} // namespace sphFoam

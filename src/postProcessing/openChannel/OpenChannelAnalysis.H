@@ -1,0 +1,60 @@
+// postProcess -func openChannel: the hydraulics of a simulated channel from one
+// time's particles (physics.md §4, the paper's §5 post-processing).
+//
+// Bed at z = 0, flow along +x (gravity tilted by the slope for periodic channels).
+//   whole domain  H = sum V_i / (L B), q = sum V_i u_i / (L B), V = q/H   (V_i = m_i/rho_i)
+//   sections      the same over slices [x, x + spacing): H(x), q(x), U, rho, momentum
+//   profile       u(z) in layers of dx (volume weighted), nu_t(z) = g S0 (H - z) / (du/dz)   (Eqs. 14, 20)
+//   uniform flow  v* = sqrt(g Rh S0) (Eq. 10), n = Rh^(2/3) S0^(1/2) / V (Eq. 11), ks from n (Eq. 15),
+//                 log-law fit u = a ln(z/ks) + b over [zFitMin, zFitMax] (Eq. 19, least squares),
+//                 Ce = d_e/dx from Eq. 23 with the patch's C_rough, Da = dx/H, Calpha Da (Eqs. 29-30),
+//                 Fr = V/sqrt(g H), and the RMS deviation of u(z) from the log law (Eq. 12).
+#pragma once
+
+#include "ParticleSet.H"
+
+#include <string>
+#include <vector>
+
+namespace sphFoam
+{
+struct OpenChannelInputs
+{
+    double length = 0;        //!< periodic length L along x (or the analysed reach)
+    double width = 1;         //!< B (1 in 2-D)
+    bool rectangular = false; //!< 3-D channel with side walls: Rh = B H/(B + 2H)
+    double dx = 0;
+    double S0 = 0;            //!< bed slope tan(theta)
+    double g = 9.81;          //!< |g|
+    double alpha = 0.01;      //!< artificial viscosity (for Calpha Da)
+    double CalphaSlope = 550, CalphaIntercept = 2.5;   //!< Eq. 29
+    double Crough = 0;        //!< the bed's C_rough (0: no Ce)
+    double sectionSpacing = 0.5;
+    double fitFrom = 0.1, fitTo = 0.9;   //!< fit range, fractions of H
+};
+
+struct ProfilePoint
+{
+    double z, u, nut, nutParabola, uFit, uLogLaw;
+};
+
+struct ChannelSection
+{
+    double x, H, q, U, rho, momentum;
+};
+
+struct OpenChannelResult
+{
+    double H = 0, V = 0, q = 0, Rh = 0, vstar = 0, n = 0, ks = 0, a = 0, b = 0, Ce = 0, Da = 0, CalphaDa = 0,
+           Fr = 0;
+    double aOverVstar = 0;        //!< against 1/kappa = 2.5 on the similarity criterion
+    double logLawRmsDeviation = 0;//!< RMS of (u - u_logLaw)/V over the fit range
+    std::vector<ProfilePoint> profile;
+    std::vector<ChannelSection> sections;
+};
+
+OpenChannelResult analyseOpenChannel(const ParticleSet& fluid, const OpenChannelInputs& in);
+
+//- summary.dat: an OpenFOAM dictionary with H V q vstar n ks a b Ce Da CalphaDa Fr ...
+std::string openChannelSummaryText(const OpenChannelResult& r, const std::string& timeName);
+} // namespace sphFoam
