@@ -38,6 +38,12 @@ const std::vector<std::string>& SceneParameters::densityDiffusions()
     return k;
 }
 
+const std::vector<std::string>& SceneParameters::backends()
+{
+    static const std::vector<std::string> k{"cpu", "cuda", "auto"};
+    return k;
+}
+
 double SceneParameters::supportInH() const
 {
     return kernel == "gaussian" ? 3.0 : 2.0;
@@ -87,6 +93,7 @@ void SceneParameters::readSchemes(const Dictionary& s)
     CFL = s.found("CFL") ? s.getCheck<double>("CFL", [](double v) { return v > 0 && v <= 1; }, "a coefficient in (0, 1]") : 0.2;
     if (s.found("verletEulerInterval"))
         verletEulerInterval = s.getCheck<int>("verletEulerInterval", [](int v) { return v > 0; }, "a positive integer");
+    backend = s.getWordOrDefault("backend", backends(), "auto");
     if (s.found("reorderInterval"))
         reorderInterval = s.getCheck<int>("reorderInterval", [](int v) { return v > 0; }, "a positive integer");
 

@@ -1,5 +1,5 @@
 // Everything a run needs to know about its physics, read once from the case:
-//   system/sphSchemes             kernel, hdx, integrator, viscosity, densityDiffusion, CFL
+//   system/sphSchemes             kernel, hdx, integrator, viscosity, densityDiffusion, CFL, backend
 //   constant/transportProperties  rho0, cs, gamma
 //   constant/g                    gravity vector
 //   constant/boundaryProperties   per patch: type lennardJones (d0 p1 p2 r0)
@@ -51,6 +51,9 @@ struct SceneParameters
     double CFL = 0.2;
     int verletEulerInterval = 40;
     int reorderInterval = 20;   //!< steps between re-sorting particles by cell
+    //- Where the run computes: cpu | cuda | auto (the GPU when there is one and
+    //  the case's options are compiled for it). sphFoam's -backend overrides it.
+    std::string backend = "auto";
     //- Damped start (dynamic relaxation): for t < relaxDuration velocities decay
     //  as exp(-t/relaxTimeScale), so a case settles onto its Lennard-Jones walls
     //  without the acoustic waves that WCSPH damps only over many seconds.
@@ -74,6 +77,7 @@ struct SceneParameters
     static const std::vector<std::string>& kernels();
     static const std::vector<std::string>& integrators();
     static const std::vector<std::string>& densityDiffusions();
+    static const std::vector<std::string>& backends();
 
     //- Read the case dictionaries listed above. Errors name file, line, keyword.
     static SceneParameters read(const std::filesystem::path& caseDir);

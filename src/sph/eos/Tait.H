@@ -35,11 +35,11 @@ struct TaitEquationOfState
     SPH_HD real soundSpeed(real rho) const
     {
         const real x = rho / rho0;
-#if defined(__CUDA_ARCH__)
-        return cs * pow(x, real(0.5) * (gamma - real(1)));
-#else
-        // (gamma-1)/2 = 3 for water: an integer power again
+        // (gamma-1)/2 = 3 for water: an integer power again (host and device alike)
         const real e = real(0.5) * (gamma - real(1));
+#if defined(__CUDA_ARCH__)
+        return gammaInt >= 1 && (gammaInt % 2) == 1 ? cs * ipow(x, (gammaInt - 1) / 2) : cs * pow(x, e);
+#else
         return gammaInt >= 1 && (gammaInt % 2) == 1 ? cs * ipow(x, (gammaInt - 1) / 2) : cs * std::pow(x, e);
 #endif
     }
