@@ -1,2 +1,2 @@
 sphfoam_application(sphFoam sphFoam.C)
-target_link_libraries(sphFoam PRIVATE sphFoamCpu)
+target_link_libraries(sphFoam PRIVATE sphFoamBackends)

@@ -1,7 +1,7 @@
 // sphFoam: weakly compressible SPH solver for free-surface and open-channel flow.
 // Reads the case (system/, constant/, the start time folder), steps to endTime
 // on the chosen back end, writes time folders and VTK.
-#include "CpuBackendFactory.H"
+#include "BackendSelection.H"
 #include "error/error.H"
 #include "log/Banner.H"
 #include "solver/SphRun.H"
@@ -12,12 +12,13 @@ int main(int argc, char** argv)
     return runApplication(argc, argv, "sphFoam",
         "Weakly compressible SPH solver (TVD-RK3, Lennard-Jones walls) for free-surface flow.",
         [](ArgList& args) {
-            args.addOption("backend", "cpu", "back end: cpu (default; the CUDA back end is not built yet)");
+            args.addOption("backend", "cpu|cuda|auto",
+                           "back end (overrides sphSchemes' backend; default auto: the GPU when there is one)");
         },
         [](const ArgList& args) {
-            if (args.found("backend") && args.option("backend") != "cpu")
-                throw FatalError("sphFoam: -backend '" + args.option("backend") + "': valid back ends are: cpu");
-            runSph(args, makeCpuBackend);
+            const std::string requested = args.found("backend") ? args.option("backend") : "";
+            if (!requested.empty()) checkBackendName(requested);
+            runSph(args, selectBackend(requested));
             return 0;
         });
 }
