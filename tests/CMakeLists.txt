@@ -40,3 +40,8 @@ sphfoam_test_dir(cpuBackend sphFoamCpu)
 sphfoam_test_dir(openChannel sphFoamOpenChannel)
 add_dependencies(test_openChannel channelDesign)
 sphfoam_test_dir(postProcessing sphFoamPostProcessing)
+
+# CUDA back end against the CPU back end (label gpu: Alltest skips it without a GPU).
+if(SPHFOAM_HAVE_CUDA)
+  sphfoam_test_dir(gpu sphFoamBackends sphFoamCuda)
+endif()

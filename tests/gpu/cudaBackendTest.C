@@ -1,0 +1,196 @@
+// The CUDA back end against the CPU back end: same scene, same fixed time step,
+// N steps, then every field compared particle by particle (matched by id).
+//
+// Tolerances. Both back ends evaluate the same SPH_HD terms in float; they
+// differ only in summation order (the CPU's symmetric pair loop, the GPU's
+// gather) and in fused multiply-adds (nvcc contracts, g++ -std=c++17 does not):
+// a few float ulps per rate and evaluation, ~1e-7 relative. Over 50 steps the
+// flows here are far from chaotic (no splashing yet), so the differences grow
+// roughly linearly: ~1e-6 relative in U and rho, and positions (double, moved
+// by the float velocity) differ by ~|dU| t, ~1e-8 dx. The bounds below are
+// ~10-100x those estimates (measured values are printed) and far below what a
+// wrong term, a missed neighbour or a wrong periodic image gives (>= 1e-3).
+#include "BackendSelection.H"
+#include "CpuBackendFactory.H"
+#include "CudaBackendFactory.H"
+#include "GpuScenes.H"
+
+#include "solver/Backend.H"
+#include "solver/Integrator.H"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <map>
+
+using namespace sphFoam;
+using namespace sphFoam::gpuTest;
+
+namespace
+{
+struct Differences
+{
+    double x = 0;     //!< max |dx| / dx
+    double U = 0;     //!< max |dU| / Uref
+    double rho = 0;   //!< max |drho| / rho0
+    double p = 0;     //!< max |dp| / (rho0 cs^2)
+    double limits = 0;   //!< max relative difference of maxAcc, maxMu, maxSpeed over all steps
+    double pairs = 0;    //!< max relative difference of the pair counts over all steps
+};
+
+double relative(double a, double b)
+{
+    const double m = std::max(std::abs(a), std::abs(b));
+    return m > 0 ? std::abs(a - b) / m : 0;
+}
+
+//- Run both back ends in lockstep and compare.
+Differences compare(const Scene& c, int steps, const std::string& integrator = "tvdRK3", double relax = 0)
+{
+    if (cudaDeviceCount() == 0) throw std::runtime_error("no CUDA device");
+    auto cpu = makeCpuBackend(c.scene, c.fluid, c.boundary);
+    auto gpu = makeCudaBackend(c.scene, c.fluid, c.boundary);
+    auto ic = Integrator::New(integrator, c.scene.verletEulerInterval);
+    auto ig = Integrator::New(integrator, c.scene.verletEulerInterval);
+
+    // One fixed dt for both: the CFL step of the CPU's first evaluation.
+    const StepLimits l0 = cpu->evaluate();
+    const double dt = stableTimeStep(l0, c.scene.h(), c.scene.cs, c.scene.CFL);
+    Differences d;
+    for (int step = 0; step < steps; ++step)
+    {
+        if (step > 0 && step % c.scene.reorderInterval == 0) { cpu->reorder(); gpu->reorder(); }
+        const StepLimits lc = ic->advance(*cpu, [dt](const StepLimits&) { return dt; });
+        const StepLimits lg = ig->advance(*gpu, [dt](const StepLimits&) { return dt; });
+        d.limits = std::max({d.limits, relative(lc.maxAcc, lg.maxAcc), relative(lc.maxMu, lg.maxMu),
+                             relative(lc.maxSpeed, lg.maxSpeed)});
+        d.pairs = std::max(d.pairs, relative(double(lc.pairs), double(lg.pairs)));
+        if (relax > 0) { cpu->scaleVelocity(relax); gpu->scaleVelocity(relax); }
+    }
+    EXPECT_EQ(cpu->countOutside(), gpu->countOutside());
+
+    ParticleSet a, b;
+    cpu->download(a);
+    gpu->download(b);
+    EXPECT_EQ(a.size(), b.size());
+    std::map<std::int64_t, std::size_t> byId;
+    for (std::size_t k = 0; k < b.size(); ++k) byId[b.id[k]] = k;
+    double Uref = std::sqrt(std::abs(c.scene.g.z) * 0.1);
+    for (const rvec& U : a.U) Uref = std::max(Uref, double(std::sqrt(magSqr(U))));
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        const auto it = byId.find(a.id[i]);
+        if (it == byId.end()) { ADD_FAILURE() << "id " << a.id[i] << " missing on the GPU"; continue; }
+        const std::size_t k = it->second;
+        const double dxi = std::sqrt(magSqr(a.x[i] - b.x[k])) / c.scene.dx;
+        const double dU = std::sqrt(double(magSqr(a.U[i] - b.U[k]))) / Uref;
+        const double drho = std::abs(double(a.rho[i]) - double(b.rho[k])) / c.scene.rho0;
+        const double dp = std::abs(double(a.p[i]) - double(b.p[k])) / (c.scene.rho0 * c.scene.cs * c.scene.cs);
+        // NaN compares false: make it fail.
+        d.x = std::max(d.x, std::isfinite(dxi) ? dxi : 1e300);
+        d.U = std::max(d.U, std::isfinite(dU) ? dU : 1e300);
+        d.rho = std::max(d.rho, std::isfinite(drho) ? drho : 1e300);
+        d.p = std::max(d.p, std::isfinite(dp) ? dp : 1e300);
+        EXPECT_EQ(a.mass[i], b.mass[k]);
+    }
+    std::cout << "    " << gpu->name() << " " << a.size() << " fluid, " << steps << " " << integrator
+              << " steps: max |dx|/dx " << d.x << ", |dU|/Uref " << d.U << ", |drho|/rho0 " << d.rho
+              << ", |dp|/(rho0 cs^2) " << d.p << ", limits " << d.limits << ", pairs " << d.pairs << std::endl;
+    return d;
+}
+
+void expectAgreement(const Differences& d)
+{
+    EXPECT_LT(d.x, 1e-6) << "positions (units of dx)";
+    EXPECT_LT(d.U, 1e-4) << "velocity (relative to the largest speed)";
+    EXPECT_LT(d.rho, 1e-5) << "density (relative to rho0)";
+    EXPECT_LT(d.p, 1e-5) << "pressure (relative to rho0 cs^2)";
+    EXPECT_LT(d.limits, 1e-3) << "step limits";
+    EXPECT_LT(d.pairs, 1e-3) << "pair counts";
+}
+} // namespace
+
+class CudaVsCpu : public ::testing::Test
+{
+protected:
+    void SetUp() override
+    {
+        if (cudaDeviceCount() == 0) GTEST_SKIP() << "no CUDA device";
+    }
+};
+
+TEST_F(CudaVsCpu, damBreak2D) { expectAgreement(compare(damBreak2D(), 50)); }
+
+TEST_F(CudaVsCpu, damBreak2DSymplectic) { expectAgreement(compare(damBreak2D(), 50, "symplectic")); }
+
+TEST_F(CudaVsCpu, damBreak2DVerlet) { expectAgreement(compare(damBreak2D(), 50, "verlet")); }
+
+TEST_F(CudaVsCpu, hydrostaticTankWithRelaxation) { expectAgreement(compare(hydrostaticTank2D(), 50, "tvdRK3", 0.99)); }
+
+TEST_F(CudaVsCpu, periodicChannelWithFriction)
+{
+    // 200 steps at ~1 m/s: particles cross the periodic seam.
+    const Scene c = periodicChannel2D();
+    const Differences d = compare(c, 200);
+    expectAgreement(d);
+}
+
+//- Every compiled instantiation at least once, on a jittered random state.
+class CudaInstantiation
+    : public ::testing::TestWithParam<std::tuple<int, std::string, std::string, bool>>
+{
+};
+
+TEST_P(CudaInstantiation, agreesWithCpu)
+{
+    if (cudaDeviceCount() == 0) GTEST_SKIP() << "no CUDA device";
+    const auto [dim, kernel, diffusion, friction] = GetParam();
+    const Scene c = randomState(dim, kernel, diffusion, friction, 7u + unsigned(dim));
+    expectAgreement(compare(c, 20));
+}
+
+INSTANTIATE_TEST_SUITE_P(All, CudaInstantiation,
+    ::testing::Combine(::testing::Values(2, 3), ::testing::Values("gaussian", "wendlandC2"),
+                       ::testing::Values("none", "fourtakas"), ::testing::Bool()));
+
+TEST(CudaSelection, namesTheCompiledInstantiations)
+{
+    Scene c = damBreak2D(0.05);
+    c.scene.kernel = "cubicSpline";
+    std::string why;
+    EXPECT_FALSE(cudaSupports(c.scene, &why));
+    EXPECT_NE(why.find("gaussian, wendlandC2"), std::string::npos) << why;
+    EXPECT_THROW(makeCudaBackend(c.scene, c.fluid, c.boundary), FatalError);
+    EXPECT_THROW(resolveBackend("cuda", c.scene), FatalError);
+    std::string note;
+    EXPECT_EQ(resolveBackend("auto", c.scene, &note), "cpu");
+    if (cudaDeviceCount() > 0) EXPECT_NE(note.find("cubicSpline"), std::string::npos) << note;
+    EXPECT_THROW(resolveBackend("opencl", c.scene), FatalError);
+    EXPECT_EQ(resolveBackend("cpu", c.scene), "cpu");
+}
+
+TEST(CudaSelection, autoTakesTheGpu)
+{
+    if (cudaDeviceCount() == 0) GTEST_SKIP() << "no CUDA device";
+    const Scene c = damBreak2D(0.05);
+    EXPECT_EQ(resolveBackend("auto", c.scene), "cuda");
+    auto b = selectBackend("")(c.scene, c.fluid, c.boundary);
+    EXPECT_EQ(b->name().rfind("cuda<2D,gaussian,artificial,fourtakas,noFriction>", 0), 0u) << b->name();
+}
+
+TEST(CudaBackendMemory, bytesPerParticle)
+{
+    if (cudaDeviceCount() == 0) GTEST_SKIP() << "no CUDA device";
+    Scene c = randomState(3, "gaussian", "fourtakas", true, 3u);
+    const std::size_t before = cudaDeviceMemoryUsed();
+    auto gpu = makeCudaBackend(c.scene, c.fluid, c.boundary);
+    gpu->evaluate();   // CUB's scratch is allocated at the first sort and reduction
+    const std::size_t after = cudaDeviceMemoryUsed();
+    const double perParticle = double(after - before) / double(c.fluid.size());
+    std::cout << "    " << c.fluid.size() << " fluid + " << c.boundary.size() << " boundary particles: "
+              << (after - before) << " bytes of device memory (allocation granularity included), "
+              << perParticle << " per fluid particle" << std::endl;
+    EXPECT_GT(after, before);
+}
