@@ -3,6 +3,9 @@
 #include "Integrator.H"
 #include "FunctionObject.H"
 #include "ParticleFields.H"
+#include "RunTimeGuards.H"
+
+#include "error/RunTimeGuardError.H"
 
 #include "Time/Time.H"
 #include "argList/ArgList.H"
@@ -12,6 +15,7 @@
 #include "vtk/VtkSeriesWriter.H"
 
 #include <omp.h>
+#include <csignal>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -20,6 +24,10 @@ namespace sphFoam
 {
 namespace
 {
+//- SIGINT/SIGTERM: write the current time and stop, as OpenFOAM's writeNow.
+volatile std::sig_atomic_t stopSignal = 0;
+extern "C" void onStopSignal(int sig) { stopSignal = sig; }
+
 void printScene(const SceneParameters& s, const Backend& b, const Integrator& integ, std::size_t nFluid,
                 std::size_t nBoundary)
 {
@@ -90,27 +98,61 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory)
     // The static boundary goes into VTK once: blockParticles (or an earlier run) may have written it.
     bool boundaryVtkWritten = std::filesystem::exists(vtk.pvdFile("boundary"));
 
-    auto write = [&]() {
-        ParticleSet out;
-        backend->download(out);
+    auto writeState = [&](const ParticleSet& out, double t, long index, bool withVtk) {
         io::CloudMap clouds{{"fluid", fluidFields(out)}, {"boundary", boundaryFields(boundary)}};
-        const std::string name = time.timeName();
-        io::writeTimeFolder(caseDir, name, io::TimeInfo{time.value(), time.timeIndex(), time.deltaT(), time.deltaT0()},
-                            clouds, format, time.writePrecision());
-        if (boundaryVtkWritten) clouds.erase("boundary");
-        vtk.write(time.value(), time.timeIndex(), clouds);
-        boundaryVtkWritten = true;
-        for (const auto& old : time.recordWrite(name)) std::filesystem::remove_all(caseDir / old);
+        const std::string name = time.timeName(t);
+        io::writeTimeFolder(caseDir, name, io::TimeInfo{t, index, time.deltaT(), time.deltaT0()}, clouds, format,
+                            time.writePrecision());
+        if (withVtk)
+        {
+            if (boundaryVtkWritten) clouds.erase("boundary");
+            vtk.write(t, index, clouds);
+            boundaryVtkWritten = true;
+            for (const auto& old : time.recordWrite(name)) std::filesystem::remove_all(caseDir / old);
+        }
         std::cout << "    wrote " << name << std::endl;
+    };
+
+    // Run-time guards: the state is checked every few steps and at writes; the
+    // last state that passed is kept, to be written when a guard trips.
+    const RunTimeGuards guards = RunTimeGuards::read(time.controlDict());
+    ParticleSet lastGood = fluid;
+    double lastGoodTime = time.value();
+    long lastGoodIndex = time.timeIndex();
+    double firstDeltaT = 0;
+    auto trip = [&](const std::string& what) {
+        std::cout << "\nRun-time guard tripped at time " << time.timeName() << ", step " << time.timeIndex() << std::endl;
+        writeState(lastGood, lastGoodTime, lastGoodIndex, false);
+        throw RunTimeGuardError("at time " + time.timeName() + " (step " + std::to_string(time.timeIndex()) + "): " + what
+                                + "\nThe last good state (time " + time.timeName(lastGoodTime)
+                                + ") is kept as a time folder; restart from it with a smaller CFL or deltaT.");
+    };
+    ParticleSet current;
+    auto checkState = [&]() {
+        backend->download(current);
+        const std::string problem = guards.check(current, scene.rho0, scene.lower, scene.upper, scene.periodic.data(),
+                                                 scene.dimension);
+        if (!problem.empty()) trip(problem);
+        lastGood = current;
+        lastGoodTime = time.value();
+        lastGoodIndex = time.timeIndex();
+    };
+    auto write = [&]() {
+        checkState();
+        writeState(current, time.value(), time.timeIndex(), true);
     };
 
     const double h = scene.h();
     auto chooseDt = [&](const StepLimits& limits) {
         const double dt = time.adjustTimeStep() ? stableTimeStep(limits, h, scene.cs, scene.CFL)
                                                 : time.controlDict().get<double>("deltaT");
-        if (!(dt > 0) || !std::isfinite(dt))
-            throw FatalError("time step " + std::to_string(dt) + " at time " + time.timeName()
-                             + ": the flow has blown up (non-finite accelerations)");
+        if (!(dt > 0 && dt < 1e300)) trip("time step " + std::to_string(dt) + ": non-finite accelerations");
+        if (firstDeltaT == 0) firstDeltaT = dt;
+        if (time.adjustTimeStep())
+        {
+            const std::string collapse = guards.checkDeltaT(dt, firstDeltaT);
+            if (!collapse.empty()) trip(collapse);
+        }
         time.setDeltaT(dt);
         return time.deltaT();
     };
@@ -140,6 +182,8 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory)
     long lastLogStep = 0;
     std::cout << "Starting time loop\n" << std::endl;
 
+    std::signal(SIGINT, onStopSignal);
+    std::signal(SIGTERM, onStopSignal);
     while (time.running())
     {
         if (summary.steps > 0 && summary.steps % scene.reorderInterval == 0) backend->reorder();
@@ -166,12 +210,18 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory)
         }
 
         const bool stop = runFunctions();
-        if (time.writeTime() || stop)
+        const bool signalled = stopSignal != 0;
+        if (signalled)
+            std::cout << "\nCaught signal " << int(stopSignal) << ": writing time " << time.timeName() << " and stopping"
+                      << std::endl;
+        if (time.writeTime() || stop || signalled)
         {
             write();
             time.readIfModified();
         }
-        if (stop) break;
+        else if (summary.steps % guards.interval == 0)
+            checkState();
+        if (stop || signalled) break;
     }
 
     summary.loopSeconds = elapsedClockTime() - loopStart;

@@ -1,6 +1,6 @@
 #include "Banner.H"
 
-#include "error/error.H"
+#include "error/RunTimeGuardError.H"
 #include "primitives/precision.H"
 
 #include <chrono>
@@ -62,6 +62,12 @@ int runApplication(int argc, char** argv, const std::string& name, const std::st
         const int rc = body(args);
         if (rc == 0) std::cout << "\nEnd\n" << std::endl;
         return rc;
+    }
+    catch (const RunTimeGuardError& e)
+    {
+        std::cout.flush();
+        std::cerr << "\n--> sphFoam RUN-TIME GUARD:\n" << e.what() << "\n" << std::endl;
+        return 2;
     }
     catch (const FatalError& e)
     {

@@ -13,7 +13,8 @@ namespace sphFoam
 void printBanner(std::ostream& os, const ArgList& args);
 
 //- Runs body(args) after parsing; turns FatalError into a message on stderr and
-//  exit code 1, -help into exit 0, and prints "End" on success.
+//  exit code 1 (RunTimeGuardError: exit code 2), -help into exit 0, and prints
+//  "End" on success.
 //  setup adds application options before parsing.
 int runApplication(int argc, char** argv, const std::string& name, const std::string& synopsis,
                    const std::function<void(ArgList&)>& setup,

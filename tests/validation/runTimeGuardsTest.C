@@ -1,0 +1,78 @@
+// Run-time guards and signals of sphFoam, through the installed applications:
+// a tripped guard exits 2 with the particles named and the last good state kept;
+// SIGTERM writes the current time and ends cleanly, and the run restarts from it.
+#include "CaseRunner.H"
+
+#include "timeFolders/TimeFolderReader.H"
+#include "timeFolders/TimeName.H"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+using namespace sphFoam;
+
+namespace
+{
+std::string readLog(const test::CaseRunner& c, const std::string& app)
+{
+    std::ifstream in(c.dir() / ("log." + app));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+//- A cheap dam break: dx = 0.05 m.
+void coarsen(const test::CaseRunner& c)
+{
+    c.setEntry("system/blockParticlesDict", "dx", "0.05");
+    c.setEntry("system/blockParticlesDict", "dxc", "0.02");
+}
+} // namespace
+
+TEST(RunTimeGuards, densityOutOfBandStopsWithExitCode2)
+{
+    test::CaseRunner c("damBreak/damBreak2D", "guardDensity");
+    coarsen(c);
+    std::ofstream(c.dir() / "system/controlDict", std::ios::app) << "\nguards { densityBand 0.01; interval 10; }\n";
+    ASSERT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
+    // The surge compresses the water by more than 1 % within the first tenth of a second.
+    EXPECT_EQ(c.run("sphFoam"), 2) << c.logTail("sphFoam");
+    const std::string log = readLog(c, "sphFoam");
+    EXPECT_NE(log.find("RUN-TIME GUARD"), std::string::npos);
+    EXPECT_NE(log.find("outside rho0 (1 +- 0.01"), std::string::npos);
+    EXPECT_NE(log.find("particle "), std::string::npos) << "the message names particles";
+    EXPECT_NE(log.find("last good state"), std::string::npos);
+    // The last good state is a complete, readable time folder.
+    const auto times = io::listTimeFolders(c.dir());
+    ASSERT_FALSE(times.empty());
+    EXPECT_NO_THROW(io::readCloud(c.dir(), times.back().name, "fluid"));
+}
+
+TEST(RunTimeGuards, sigtermWritesNowAndTheRunRestarts)
+{
+    test::CaseRunner c("damBreak/damBreak2D", "sigterm");
+    coarsen(c);
+    c.setEntry("system/controlDict", "endTime", "0.3");
+    c.setEntry("system/controlDict", "writeInterval", "10");   // no regular write before endTime
+    ASSERT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
+    const std::string cmd = "timeout --preserve-status -s TERM 3 " + std::string(SPHFOAM_BIN_DIR) + "/sphFoam -case '"
+                          + c.dir().string() + "' > '" + (c.dir() / "log.sphFoam").string() + "' 2>&1";
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << c.logTail("sphFoam");
+    EXPECT_NE(readLog(c, "sphFoam").find("Caught signal 15"), std::string::npos) << c.logTail("sphFoam");
+    auto times = io::listTimeFolders(c.dir());
+    ASSERT_GE(times.size(), 2u) << "a time folder written at the signal";
+    const double stoppedAt = times.back().value;
+    EXPECT_GT(stoppedAt, 0);
+    EXPECT_LT(stoppedAt, 0.3);
+    // Restart from latestTime and run to the end.
+    ASSERT_EQ(c.run("sphFoam"), 0) << c.logTail("sphFoam");
+    times = io::listTimeFolders(c.dir());
+    EXPECT_NEAR(times.back().value, 0.3, 1e-9);
+    EXPECT_NE(readLog(c, "sphFoam").find("Reading particles from " + io::listTimeFolders(c.dir())[1].name),
+              std::string::npos);
+}
