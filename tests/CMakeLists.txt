@@ -45,3 +45,8 @@ sphfoam_test_dir(postProcessing sphFoamPostProcessing)
 if(SPHFOAM_HAVE_CUDA)
   sphfoam_test_dir(gpu sphFoamBackends sphFoamCuda)
 endif()
+
+# The bad-input catalogue: every application refuses each class of bad input (exit 1).
+sphfoam_test_dir(badInput sphFoamIO)
+target_sources(test_badInput PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation/CaseRunner.C)
+add_dependencies(test_badInput sphFoam blockParticles channelDesign postProcess)

@@ -73,7 +73,17 @@ bool ArgList::parse(int argc, char** argv)
         // OpenFOAM spells long options with one dash: -case, -latestTime.
         const int style = po::command_line_style::allow_long | po::command_line_style::long_allow_next
                         | po::command_line_style::allow_long_disguise;
-        po::store(po::command_line_parser(argc, argv).options(desc).style(style).run(), vm);
+        const po::parsed_options parsed = po::command_line_parser(argc, argv).options(desc).style(style).run();
+        // A token that is no known option (e.g. -frobnicate, which the one-dash
+        // style would otherwise read as a positional argument) is an error.
+        for (const auto& o : parsed.options)
+            if (o.unregistered || o.position_key >= 0)
+            {
+                const std::string token = o.original_tokens.empty() ? o.string_key : o.original_tokens.front();
+                throw FatalError(executable_ + ": unrecognised option or argument '" + token + "' (try '" + executable_
+                                 + " -help')");
+            }
+        po::store(parsed, vm);
         po::notify(vm);
     }
     catch (const po::error& e)

@@ -1,0 +1,190 @@
+// The bad-input catalogue: each class of bad input, given to the application
+// that reads it, gives exit code 1, a message naming the file (and line, where
+// there is one) and the keyword, saying what is valid, and writes nothing.
+#include "../validation/CaseRunner.H"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <cstdlib>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using sphFoam::test::CaseRunner;
+
+namespace
+{
+struct BadInput
+{
+    const char* name;                 //!< the class
+    const char* tutorial;
+    const char* app;                  //!< application that must refuse it
+    std::function<void(const CaseRunner&)> spoil;
+    std::vector<std::string> expect;  //!< fragments the message must contain
+    const char* prepare = "";         //!< applications to run first ("" or "blockParticles")
+    const char* args = "";
+};
+
+std::string slurp(const fs::path& p)
+{
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+void write(const CaseRunner& c, const std::string& file, const std::string& text)
+{
+    std::ofstream(c.dir() / file) << text;
+}
+
+void append(const CaseRunner& c, const std::string& file, const std::string& text)
+{
+    std::ofstream(c.dir() / file, std::ios::app) << text;
+}
+
+void replace(const CaseRunner& c, const std::string& file, const std::string& from, const std::string& to)
+{
+    std::string s = slurp(c.dir() / file);
+    const auto p = s.find(from);
+    if (p == std::string::npos) throw std::runtime_error(file + ": no '" + from + "'");
+    s.replace(p, from.size(), to);
+    write(c, file, s);
+}
+
+//- Every file under the case except logs, with its size: what "nothing written" compares.
+std::set<std::string> snapshot(const fs::path& dir)
+{
+    std::set<std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+    {
+        const std::string rel = fs::relative(e.path(), dir).string();
+        if (rel.rfind("log.", 0) == 0) continue;
+        files.insert(rel + (e.is_regular_file() ? ":" + std::to_string(e.file_size()) : "/"));
+    }
+    return files;
+}
+
+const char* tank = "validation/hydrostaticTank2D";
+const char* channel = "openChannel/periodicChannel2D";
+
+std::vector<BadInput> catalogue()
+{
+    return {
+        {"unknownOption", tank, "blockParticles", [](const CaseRunner&) {}, {"unrecognised option", "-frobnicate", "-help"}, "", "-frobnicate"},
+        {"strayArgument", tank, "sphFoam", [](const CaseRunner&) {}, {"unrecognised option or argument", "extra"}, "blockParticles", "extra"},
+        {"missingControlDict", tank, "sphFoam", [](const CaseRunner& c) { fs::remove(c.dir() / "system/controlDict"); },
+         {"cannot find", "controlDict"}, "blockParticles"},
+        {"unclosedBrace", tank, "blockParticles", [](const CaseRunner& c) { append(c, "system/blockParticlesDict", "extra\n{\n    a 1;\n"); },
+         {"blockParticlesDict:", "extra"}},
+        {"missingRequiredKeyword", tank, "sphFoam", [](const CaseRunner& c) { replace(c, "system/controlDict", "endTime         5;", ""); },
+         {"controlDict", "endTime"}, "blockParticles"},
+        {"wrongTypeDeltaT", tank, "sphFoam", [](const CaseRunner& c) { c.setEntry("system/controlDict", "deltaT", "abc"); },
+         {"controlDict:", "deltaT", "abc"}, "blockParticles"},
+        {"missingSemicolon", tank, "blockParticles", [](const CaseRunner& c) { replace(c, "system/blockParticlesDict", "dxc             0.008;", "dxc 0.008\ndepth2 1;"); },
+         {"blockParticlesDict:", "dxc", "';'"}},
+        {"duplicatedKeyword", tank, "blockParticles", [](const CaseRunner& c) { append(c, "system/blockParticlesDict", "dx 0.01;\n"); },
+         {"blockParticlesDict:", "dx"}},
+        {"negativeDx", tank, "blockParticles", [](const CaseRunner& c) { c.setEntry("system/blockParticlesDict", "dx", "-0.02"); },
+         {"blockParticlesDict:", "dx", "positive"}},
+        {"zeroDxc", tank, "blockParticles", [](const CaseRunner& c) { c.setEntry("system/blockParticlesDict", "dxc", "0"); },
+         {"blockParticlesDict:", "dxc", "positive"}},
+        {"nanDx", tank, "blockParticles", [](const CaseRunner& c) { c.setEntry("system/blockParticlesDict", "dx", "nan"); },
+         {"blockParticlesDict:", "dx", "nan"}},
+        {"dxcAboveDx", tank, "blockParticles", [](const CaseRunner& c) { c.setEntry("system/blockParticlesDict", "dxc", "0.03"); },
+         {"blockParticlesDict:", "dxc", "must not exceed dx"}},
+        {"negativeHdx", tank, "sphFoam", [](const CaseRunner& c) { c.setEntry("system/sphSchemes", "hdx", "-1"); },
+         {"sphSchemes:", "hdx", "positive"}, "blockParticles"},
+        {"zeroCs", tank, "blockParticles", [](const CaseRunner& c) { c.setEntry("constant/transportProperties", "cs", "0"); },
+         {"transportProperties:", "cs", "positive"}},
+        {"negativeRho0", tank, "blockParticles", [](const CaseRunner& c) { c.setEntry("constant/transportProperties", "rho0", "-1000"); },
+         {"transportProperties:", "rho0", "positive"}},
+        {"unknownKernel", tank, "sphFoam", [](const CaseRunner& c) { c.setEntry("system/sphSchemes", "kernel", "quintic"); },
+         {"sphSchemes:", "kernel", "quintic", "gaussian", "wendlandC2", "cubicSpline"}, "blockParticles"},
+        {"unknownIntegrator", tank, "sphFoam", [](const CaseRunner& c) { c.setEntry("system/sphSchemes", "integrator", "euler"); },
+         {"sphSchemes:", "integrator", "tvdRK3", "symplectic", "verlet"}, "blockParticles"},
+        {"unknownPatchType", tank, "sphFoam", [](const CaseRunner& c) { c.setEntry("constant/boundaryProperties", "    type", "noSlip"); },
+         {"boundaryProperties:", "type", "lennardJones"}, "blockParticles"},
+        {"missingPatchEntry", tank, "sphFoam", [](const CaseRunner& c) { replace(c, "constant/boundaryProperties", "walls\n{", "other\n{"); },
+         {"boundaryProperties", "walls", "no entry"}, "blockParticles"},
+        {"negativeCrough", tank, "sphFoam", [](const CaseRunner& c) { replace(c, "constant/boundaryProperties", "    r0          0.02;", "    r0 0.02;\n    friction { Crough -0.01; }"); },
+         {"boundaryProperties:", "Crough", "non-negative"}, "blockParticles"},
+        {"unknownWriteControl", tank, "sphFoam", [](const CaseRunner& c) { c.setEntry("system/controlDict", "writeControl", "sometimes"); },
+         {"controlDict:", "writeControl", "adjustableRunTime"}, "blockParticles"},
+        {"unknownFunctionObject", tank, "sphFoam", [](const CaseRunner& c) { append(c, "system/controlDict", "functions { f { type probes; } }\n"); },
+         {"controlDict:", "type", "steadyState"}, "blockParticles"},
+        {"unknownBackend", tank, "sphFoam", [](const CaseRunner&) {}, {"-backend", "cpu"}, "blockParticles", "-backend opencl"},
+        {"fluidOutsideWalls", tank, "blockParticles", [](const CaseRunner& c) { replace(c, "system/blockParticlesDict", "(0.99 0 $depth)", "(1.5 0 $depth)"); },
+         {"blockParticlesDict:", "outside every wall"}},
+        {"overlappingBlocks", tank, "blockParticles", [](const CaseRunner& c) { replace(c, "system/blockParticlesDict", "fluid\n{", "fluid\n{\n    extra { type box; min (0.2 0 0.2); max (0.4 0 0.4); }"); },
+         {"blockParticlesDict:", "overlaps"}},
+        {"emptyBlock", tank, "blockParticles", [](const CaseRunner& c) { replace(c, "system/blockParticlesDict", "(0.99 0 $depth)", "(0.02 0 $depth)"); },
+         {"blockParticlesDict:", "holds no particle"}},
+        {"missingGravityValue", tank, "blockParticles", [](const CaseRunner& c) { replace(c, "constant/g", "value           (0 0 -9.81);", ""); },
+         {"constant/g", "value"}},
+        {"vectorWrongLength", tank, "blockParticles", [](const CaseRunner& c) { replace(c, "constant/g", "(0 0 -9.81)", "(0 -9.81)"); },
+         {"constant/g:", "value", "vector"}},
+        {"missingTimeFolder", tank, "sphFoam", [](const CaseRunner& c) { fs::remove_all(c.dir() / "0"); },
+         {"0/lagrangian/fluid"}, "blockParticles"},
+        {"truncatedBinaryField", tank, "sphFoam", [](const CaseRunner& c) {
+             const auto f = c.dir() / "0/lagrangian/fluid/U";
+             fs::resize_file(f, fs::file_size(f) / 2);
+         }, {"0/lagrangian/fluid/U"}, "blockParticles"},
+        {"fieldSizesDisagree", tank, "sphFoam", [](const CaseRunner& c) {
+             // One particle fewer announced in the id field than in the others.
+             std::string s = slurp(c.dir() / "0/lagrangian/fluid/id");
+             std::size_t p = s.find('}', s.find("FoamFile"));
+             p = s.find_first_of("0123456789", p);
+             const std::size_t e = s.find_first_not_of("0123456789", p);
+             const long n = std::stol(s.substr(p, e - p));
+             s.replace(p, e - p, std::to_string(n - 1));
+             write(c, "0/lagrangian/fluid/id", s);
+         }, {"0/lagrangian/fluid/id"}, "blockParticles"},
+        {"designNonPositiveN", channel, "channelDesign", [](const CaseRunner& c) { c.setEntry("system/channelDesignDict", "n", "0"); },
+         {"channelDesignDict:", "n"}},
+        {"designNoSolution", channel, "channelDesign", [](const CaseRunner& c) { append(c, "system/channelDesignDict", "dx 0.5;\n"); replace(c, "system/channelDesignDict", "alpha           0.01;", ""); },
+         {"channelDesignDict:", "dx"}},
+        {"postProcessNotAChannel", tank, "postProcess", [](const CaseRunner&) {}, {"constant/g", "slope"}, "blockParticles", "-func openChannel"},
+        {"postProcessNoSuchTime", "openChannel/ljOnlyChannel2D", "postProcess", [](const CaseRunner&) {}, {"no time folder"}, "blockParticles", "-func openChannel -time 99"},
+        {"postProcessBadTimeRange", "openChannel/ljOnlyChannel2D", "postProcess", [](const CaseRunner&) {}, {"-time", "1:x"}, "blockParticles", "-func openChannel -time 1:x"},
+        {"postProcessUnknownFunction", tank, "postProcess", [](const CaseRunner&) {}, {"unknown function", "openChannel"}, "blockParticles", "-func probes"},
+    };
+}
+} // namespace
+
+class BadInputCatalogue : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputCatalogue, exitsOneWithAClearMessageAndWritesNothing)
+{
+    const BadInput& b = GetParam();
+    CaseRunner c(b.tutorial, std::string("bad-") + b.name);
+    if (std::string(b.prepare) == "blockParticles") ASSERT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
+    b.spoil(c);
+    const auto before = snapshot(c.dir());
+    EXPECT_EQ(c.run(b.app, b.args), 1) << c.logTail(b.app);
+    const std::string log = c.logTail(b.app, 40);
+    for (const auto& fragment : b.expect) EXPECT_NE(log.find(fragment), std::string::npos) << "'" << fragment << "' in\n" << log;
+    EXPECT_EQ(snapshot(c.dir()), before) << "the application wrote something";
+}
+
+INSTANTIATE_TEST_SUITE_P(Classes, BadInputCatalogue, ::testing::ValuesIn(catalogue()),
+                         [](const ::testing::TestParamInfo<BadInput>& i) { return std::string(i.param.name); });
+
+TEST(BadInput, missingCaseDirectory)
+{
+    for (const char* app : {"blockParticles", "sphFoam", "channelDesign", "postProcess"})
+    {
+        const fs::path log = fs::temp_directory_path() / "sphFoam-bad-missingCase.log";
+        const std::string cmd = std::string(SPHFOAM_BIN_DIR) + "/" + app + " -case /nonexistent/case > '" + log.string()
+                              + "' 2>&1";
+        const int status = std::system(cmd.c_str());
+        ASSERT_TRUE(WIFEXITED(status));
+        EXPECT_EQ(WEXITSTATUS(status), 1) << app;
+        const std::string text = slurp(log);
+        EXPECT_NE(text.find("case directory '/nonexistent/case' does not exist"), std::string::npos) << app << ": " << text;
+        EXPECT_FALSE(fs::exists("/nonexistent"));
+    }
+}
