@@ -53,10 +53,14 @@ TEST(RunTimeGuards, densityOutOfBandStopsWithExitCode2)
 
 TEST(RunTimeGuards, sigtermWritesNowAndTheRunRestarts)
 {
-    test::CaseRunner c("damBreak/damBreak2D", "sigterm");
+    // Still water (a dam break would splash out of its domain and trip a guard
+    // if it ran long enough), coarse: dx = 0.05 m.
+    test::CaseRunner c("validation/hydrostaticTank2D", "sigterm");
     coarsen(c);
-    c.setEntry("system/controlDict", "endTime", "0.3");
-    c.setEntry("system/controlDict", "writeInterval", "10");   // no regular write before endTime
+    c.setEntry("constant/boundaryProperties", "    r0", "0.05");
+    // Long enough that the signal (after 3 s of wall time) always comes first.
+    c.setEntry("system/controlDict", "endTime", "100");
+    c.setEntry("system/controlDict", "writeInterval", "1000");   // no regular write before the signal
     ASSERT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
     const std::string cmd = "timeout --preserve-status -s TERM 3 " + std::string(SPHFOAM_BIN_DIR) + "/sphFoam -case '"
                           + c.dir().string() + "' > '" + (c.dir() / "log.sphFoam").string() + "' 2>&1";
@@ -68,11 +72,13 @@ TEST(RunTimeGuards, sigtermWritesNowAndTheRunRestarts)
     ASSERT_GE(times.size(), 2u) << "a time folder written at the signal";
     const double stoppedAt = times.back().value;
     EXPECT_GT(stoppedAt, 0);
-    EXPECT_LT(stoppedAt, 0.3);
-    // Restart from latestTime and run to the end.
+    EXPECT_LT(stoppedAt, 100);
+    // Restart from latestTime and run a little further, to a new endTime.
+    const double endTime = stoppedAt + 0.02;
+    c.setEntry("system/controlDict", "endTime", std::to_string(endTime));
     ASSERT_EQ(c.run("sphFoam"), 0) << c.logTail("sphFoam");
     times = io::listTimeFolders(c.dir());
-    EXPECT_NEAR(times.back().value, 0.3, 1e-9);
+    EXPECT_NEAR(times.back().value, endTime, 1e-6);
     EXPECT_NE(readLog(c, "sphFoam").find("Reading particles from " + io::listTimeFolders(c.dir())[1].name),
               std::string::npos);
 }
