@@ -13,7 +13,8 @@ SteadyState::SteadyState(const std::string& name, const Dictionary& dict, const 
     : FunctionObject(name, dict.getCheck<double>("interval", [](double v) { return v > 0; }, "a positive time (s)")),
       window_(dict.getCheck<double>("window", [](double v) { return v > 0; }, "a positive time window (s)")),
       tolerance_(dict.getCheck<double>("tolerance", [](double v) { return v > 0; }, "a positive relative change")),
-      minTime_(dict.getOrDefault<double>("minTime", 0.0))
+      minTime_(dict.getOrDefault<double>("minTime", 0.0)),
+      drift_(dict.getWordOrDefault("measure", {"drift", "range"}, "drift") == "drift")
 {
     if (!c.periodic[0])
         dict.fatal("type", "steadyState needs a streamwise-periodic channel (constant/domain periodic (x))");
@@ -22,9 +23,12 @@ SteadyState::SteadyState(const std::string& name, const Dictionary& dict, const 
                               : 1.0;
     table_ = std::make_unique<io::TableWriter>(
         io::postProcessingFile(c.caseDir, name, c.startTimeName, "steadyState"),
-        std::vector<std::string>{"Time", "q", "H", "V", "dq", "dH"},
+        std::vector<std::string>{"Time", "q", "H", "V", "dq", "dH", "qMean", "HMean"},
         std::vector<std::string>{"steadyState: whole-domain discharge q (m^2/s), depth H (m), V = q/H (m/s)",
-                                 "dq, dH: (max - min)/mean over the last " + formatScalar(window_) + " s"});
+                                 std::string("dq, dH: ") +
+                                     (drift_ ? "|mean of the second half - mean of the first half|/mean"
+                                             : "(max - min)/mean") +
+                                     " over the last " + formatScalar(window_) + " s; qMean, HMean: its means"});
 }
 
 void SteadyState::execute(double t, const ParticleSet& fluid)
@@ -33,23 +37,37 @@ void SteadyState::execute(double t, const ParticleSet& fluid)
     samples_.push_back({t, m.q, m.H});
     while (!samples_.empty() && samples_.front().t < t - window_ - 1e-9) samples_.pop_front();
 
-    auto spread = [&](double Sample::*field) {
-        double lo = 1e300, hi = -1e300, sum = 0;
-        for (const auto& s : samples_) { lo = std::min(lo, s.*field); hi = std::max(hi, s.*field); sum += s.*field; }
-        const double mean = sum / double(samples_.size());
-        return std::abs(mean) > 0 ? (hi - lo) / std::abs(mean) : 1e300;
+    // drift: the change of the mean flow across the window, blind to the
+    // particle-scale fluctuations of q (about 1 % at 10 particles over the depth)
+    // that (max - min) would count as unsteadiness.
+    const std::size_t half = samples_.size() / 2;
+    auto change = [&](double Sample::*field, double& mean) {
+        double lo = 1e300, hi = -1e300, sum = 0, sum1 = 0, sum2 = 0;
+        for (std::size_t k = 0; k < samples_.size(); ++k)
+        {
+            const double v = samples_[k].*field;
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+            sum += v;
+            (k < half ? sum1 : sum2) += v;
+        }
+        mean = sum / double(samples_.size());
+        if (!(std::abs(mean) > 0) || half == 0) return 1e300;
+        if (!drift_) return (hi - lo) / std::abs(mean);
+        return std::abs(sum2 / double(samples_.size() - half) - sum1 / double(half)) / std::abs(mean);
     };
-    const double dq = spread(&Sample::q), dH = spread(&Sample::H);
-    table_->write({t, m.q, m.H, m.V, dq, dH});
+    double qMean = 0, HMean = 0;
+    const double dq = change(&Sample::q, qMean), dH = change(&Sample::H, HMean);
+    table_->write({t, m.q, m.H, m.V, dq, dH, qMean, HMean});
 
     const bool fullWindow = samples_.front().t <= t - window_ + 1e-9;
     if (fullWindow && t >= minTime_ && dq < tolerance_ && dH < tolerance_)
     {
         converged_ = true;
         std::ostringstream os;
-        os << name() << ": steady at t = " << t << " s: q = " << m.q << " m^2/s and H = " << m.H
-           << " m changed by " << dq * 100 << " % and " << dH * 100 << " % over " << window_ << " s (tolerance "
-           << tolerance_ * 100 << " %)";
+        os << name() << ": steady at t = " << t << " s: q = " << qMean << " m^2/s and H = " << HMean
+           << " m (means over the last " << window_ << " s) changed by " << dq * 100 << " % and " << dH * 100
+           << " % (" << (drift_ ? "drift of the mean" : "max - min") << ", tolerance " << tolerance_ * 100 << " %)";
         reason_ = os.str();
     }
 }

@@ -1,9 +1,12 @@
 // steadyState: watches the discharge q and the depth H of a streamwise-periodic
-// channel and ends the run once both change less than `tolerance` (relative:
-// (max - min)/mean) over the last `window` seconds (the paper ran "until outflow
-// equals inflow" by hand). Writes postProcessing/<name>/<startTime>/steadyState.dat.
+// channel and ends the run once both change less than `tolerance` over the last
+// `window` seconds (the paper ran "until outflow equals inflow" by hand).
+// measure drift (default): |mean over the window's second half - mean over its
+// first half| / mean, the change of the mean flow; measure range: (max - min)/mean
+// of the samples, which also counts the particle-scale fluctuations.
+// Writes postProcessing/<name>/<startTime>/steadyState.dat (with the window means).
 //
-//   steady { type steadyState; interval 0.5; window 10; tolerance 0.005; minTime 0; }
+//   steady { type steadyState; interval 0.5; window 10; tolerance 0.005; minTime 0; measure drift; }
 #pragma once
 
 #include "FunctionObject.H"
@@ -26,6 +29,7 @@ private:
     void execute(double t, const ParticleSet& fluid) override;
 
     double window_, tolerance_, minTime_;
+    bool drift_;
     double length_, width_;
     struct Sample { double t, q, H; };
     std::deque<Sample> samples_;

@@ -60,7 +60,9 @@ OpenChannelResult analyseOpenChannel(const ParticleSet& fluid, const OpenChannel
     r.n = r.V > 0 ? openChannel::manningN(r.Rh, in.S0, r.V) : 0;
     r.ks = r.n > 0 ? openChannel::ksFromNStrickler(r.n) : 0;
     r.Da = in.dx / r.H;
-    r.CalphaDa = (in.CalphaSlope * in.alpha + in.CalphaIntercept) * r.Da;
+    r.alpha = in.alpha;
+    r.Crough = in.Crough;
+    r.CalphaDaDesign = (in.CalphaSlope * in.alpha + in.CalphaIntercept) * r.Da;
     r.Fr = r.V / std::sqrt(g * r.H);
 
     // Profile in layers of dx above the bed (volume-weighted means).
@@ -90,6 +92,9 @@ OpenChannelResult analyseOpenChannel(const ParticleSet& fluid, const OpenChannel
     fitLogLaw(r.profile, in.fitFrom * r.H, in.fitTo * r.H, r.a, c);
     r.b = r.ks > 0 ? c + r.a * std::log(r.ks) : 0;
     r.aOverVstar = r.vstar > 0 ? r.a / r.vstar : 0;
+    // Measured: Eq. 28 read backwards, a/v* = 1/(Calpha Da).
+    r.CalphaDa = r.a > 0 ? r.vstar / r.a : 0;
+    r.Calpha = r.Da > 0 ? r.CalphaDa / r.Da : 0;
 
     double dev2 = 0;
     int nDev = 0;
@@ -175,7 +180,11 @@ std::string openChannelSummaryText(const OpenChannelResult& r, const std::string
     put("aOverVstar", r.aOverVstar, "a / vstar (1/kappa = 2.5 on the criterion)");
     put("Ce", r.Ce, "effective distance / dx from Eq. 23 (0: not solvable)");
     put("Da", r.Da, "dx / H (Eq. 18)");
-    put("CalphaDa", r.CalphaDa, "Calpha Da (kappa = 0.4 on the criterion, Eq. 30)");
+    put("CalphaDa", r.CalphaDa, "measured Calpha Da = vstar/a (Eq. 28; kappa = 0.4 on the criterion, Eq. 30)");
+    put("Calpha", r.Calpha, "measured Calpha = vstar/(a Da) (Eq. 28)");
+    put("CalphaDaDesign", r.CalphaDaDesign, "Calpha Da of the calibration's Eq. 29 at this alpha and Da");
+    put("alpha", r.alpha, "artificial viscosity coefficient of the run (Eq. 3)");
+    put("Crough", r.Crough, "the bed's C_rough (Eq. 9)");
     put("Fr", r.Fr, "Froude number V / sqrt(g H)");
     put("logLawRms", r.logLawRmsDeviation, "RMS of (u - u_logLaw)/V over the fit range (Eq. 12)");
     return os.str();

@@ -7,7 +7,8 @@
 //   profile       u(z) in layers of dx (volume weighted), nu_t(z) = g S0 (H - z) / (du/dz)   (Eqs. 14, 20)
 //   uniform flow  v* = sqrt(g Rh S0) (Eq. 10), n = Rh^(2/3) S0^(1/2) / V (Eq. 11), ks from n (Eq. 15),
 //                 log-law fit u = a ln(z/ks) + b over [zFitMin, zFitMax] (Eq. 19, least squares),
-//                 Ce = d_e/dx from Eq. 23 with the patch's C_rough, Da = dx/H, Calpha Da (Eqs. 29-30),
+//                 Ce = d_e/dx from Eq. 23 with the patch's C_rough, Da = dx/H, the measured
+//                 Calpha Da = v*/a (Eq. 28) and the calibration's (Eqs. 29-30),
 //                 Fr = V/sqrt(g H), and the RMS deviation of u(z) from the log law (Eq. 12).
 #pragma once
 
@@ -48,6 +49,9 @@ struct OpenChannelResult
     double H = 0, V = 0, q = 0, Rh = 0, vstar = 0, n = 0, ks = 0, a = 0, b = 0, Ce = 0, Da = 0, CalphaDa = 0,
            Fr = 0;
     double aOverVstar = 0;        //!< against 1/kappa = 2.5 on the similarity criterion
+    double Calpha = 0;            //!< measured: vstar/(a Da) (Eq. 28); CalphaDa = vstar/a
+    double CalphaDaDesign = 0;    //!< the calibration's Eq. 29 times Da
+    double alpha = 0, Crough = 0; //!< the run's inputs, echoed for calibration tables
     double logLawRmsDeviation = 0;//!< RMS of (u - u_logLaw)/V over the fit range
     std::vector<ProfilePoint> profile;
     std::vector<ChannelSection> sections;

@@ -1,0 +1,89 @@
+// The steadyState function object on a synthetic periodic channel whose
+// discharge is set sample by sample: steady with particle-scale noise, still
+// rising, and the range measure that also counts the noise.
+#include "functionObjects/FunctionObject.H"
+#include "dictionary/Dictionary.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <random>
+
+using namespace sphFoam;
+
+namespace
+{
+//- A 2 m x 0.5 m block whose whole-domain discharge is q (uniform u = q/H).
+ParticleSet block(double q)
+{
+    ParticleSet f("fluid");
+    const double dx = 0.05, H = 0.5;
+    for (int k = 0; k < 10; ++k)
+        for (int i = 0; i < 40; ++i)
+        {
+            Particle p;
+            p.x = dvec((i + 0.5) * dx, 0, (k + 0.5) * dx);
+            p.U = rvec(real(q / H), 0, 0);
+            p.rho = 1000;
+            p.mass = real(1000 * dx * dx);
+            f.push_back(p);
+        }
+    return f;
+}
+
+//- Sample q(t) every 0.5 s up to 100 s; the time it asked to stop (or -1).
+template<class Q>
+double stopTime(const std::string& measure, Q&& q)
+{
+    const auto dir = std::filesystem::temp_directory_path() / ("sphFoamSteadyState" + measure);
+    std::filesystem::remove_all(dir);
+    FunctionObjectContext c;
+    c.caseDir = dir;
+    c.startTimeName = "0";
+    c.lower = dvec(0, 0, -0.1);
+    c.upper = dvec(2, 0, 1);
+    c.periodic = {true, false, false};
+    const Dictionary d = Dictionary::parse(
+        "type steadyState; interval 0.5; window 20; tolerance 0.005; minTime 10; measure " + measure + ";", "test");
+    auto fo = FunctionObject::New("steady", d, c);
+    double result = -1;
+    for (int k = 0; k <= 200 && result < 0; ++k)
+    {
+        const double t = 0.5 * k;
+        fo->sample(t, block(q(t)));
+        if (fo->stopRequested()) result = t;
+    }
+    std::filesystem::remove_all(dir);
+    return result;
+}
+} // namespace
+
+// q = 2 m^2/s with +-1 % noise (as at 10 particles over the depth): the mean
+// does not move, so the drift measure stops once the window is full (~30 s);
+// the range of the samples (~2 %) never gets under 0.5 %.
+TEST(SteadyState, driftIgnoresParticleNoiseRangeDoesNot)
+{
+    std::mt19937 gen(5);
+    std::uniform_real_distribution<double> u(-0.01, 0.01);
+    std::vector<double> noise(201);
+    for (double& v : noise) v = u(gen);
+    const auto q = [&](double t) { return 2 * (1 + noise[std::size_t(std::lround(2 * t))]); };
+    const double tDrift = stopTime("drift", q);
+    EXPECT_GE(tDrift, 20);
+    EXPECT_LE(tDrift, 40);
+    EXPECT_LT(stopTime("range", q), 0);
+}
+
+// q rising 2 % over each 20 s window (an exponential approach still under
+// way) is not steady by either measure; the same approach stops once its
+// change over half a window falls below the tolerance.
+TEST(SteadyState, aRisingDischargeIsNotSteady)
+{
+    EXPECT_LT(stopTime("drift", [](double t) { return 2 * (1 + 0.001 * t); }), 0);
+    const double tau = 15;   // s, q = 2.4 (1 - 0.2 exp(-t/tau))
+    const double t = stopTime("drift", [&](double s) { return 2.4 * (1 - 0.2 * std::exp(-s / tau)); });
+    // drift of the half-window means ~ 0.265 exp(-t/tau) < 0.005: t > ~60 s
+    EXPECT_GT(t, 45);
+    EXPECT_LT(t, 70);
+}
