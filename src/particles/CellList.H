@@ -41,18 +41,30 @@
 
 namespace sphFoam
 {
-//- Visit the cell ranges holding the candidate neighbours of xi:
-//  visit(begin, end, shift) over positions [begin, end) of the sorted order, for
-//  cellStart of the grid (size nCells+1). Pure cell arithmetic, SPH_HD, so a
-//  device kernel can run it over device arrays.
-template<class Visit>
-SPH_HD void forEachNeighbourRange(const CellGrid& g, const int* cellStart, const dvec& xi, Visit&& visit)
+//- One visited range of cells: positions [begin, end) of the sorted order, the
+//  periodic image offset to ADD to x_j, and where its cells lie relative to the
+//  query's cell c, images unwrapped: the row is dy, dz cells away along y and z
+//  (-1, 0 or 1), and a candidate in cell coordinate cx_j along x lies
+//  cx_j + xWrap - c[0] cells away (xWrap = -nx or +nx on the image of a periodic
+//  seam, else 0). Back ends that keep positions relative to their cell (the CUDA
+//  back end's float4 copies) rebuild the pair vector from these small integers.
+struct NeighbourRow
 {
-    int c[3];
-    g.cellCoords(xi, c);
+    int begin, end;
+    dvec shift;
+    int xWrap, dy, dz;
+};
+
+//- Visit the rows of cells around cell c (3 x 3 in 2-D / 3 x 3 x 3 in 3-D,
+//  merged along x): visit(const NeighbourRow&). The core of the cell-list
+//  search; pure cell arithmetic, SPH_HD, so a device kernel can run it over
+//  device arrays (cellStart of the grid, size nCells+1).
+template<class Visit>
+SPH_HD void forEachNeighbourRow(const CellGrid& g, const int* cellStart, const int c[3], Visit&& visit)
+{
 
     // Along x: one merged range, or two when a periodic wrap splits the row.
-    int xb[2], xe[2];
+    int xb[2], xe[2], xw[2] = {0, 0};
     double xs[2];
     int nxr = 1;
     const int nx = g.n_[0];
@@ -74,6 +86,7 @@ SPH_HD void forEachNeighbourRange(const CellGrid& g, const int* cellStart, const
         xe[0] = 1;
         xb[1] = xe[1] = nx - 1;   // the last cell, seen from below the lower face
         xs[1] = -g.L_[0];
+        xw[1] = -nx;
         nxr = 2;
     }
     else
@@ -82,22 +95,25 @@ SPH_HD void forEachNeighbourRange(const CellGrid& g, const int* cellStart, const
         xe[0] = nx - 1;
         xb[1] = xe[1] = 0;        // the first cell, seen from above the upper face
         xs[1] = g.L_[0];
+        xw[1] = nx;
         nxr = 2;
     }
 
     // Along y and z: up to three cells each, with their shifts.
-    int yc[3], zc[3];
+    int yc[3], zc[3], yd[3], zd[3];
     double ys[3], zs[3];
     int ny = 0, nz = 0;
     for (int a = 1; a < 3; ++a)
     {
         int* cc = a == 1 ? yc : zc;
+        int* dd = a == 1 ? yd : zd;
         double* ss = a == 1 ? ys : zs;
         int& m = a == 1 ? ny : nz;
         const int na = g.n_[a];
         if (na == 1)
         {
             cc[0] = 0;
+            dd[0] = 0;
             ss[0] = 0;
             m = 1;
         }
@@ -110,6 +126,7 @@ SPH_HD void forEachNeighbourRange(const CellGrid& g, const int* cellStart, const
                 if (k < 0) { k += na; s = -g.L_[a]; }
                 else if (k >= na) { k -= na; s = g.L_[a]; }
                 cc[m] = k;
+                dd[m] = d;
                 ss[m] = s;
                 ++m;
             }
@@ -121,6 +138,7 @@ SPH_HD void forEachNeighbourRange(const CellGrid& g, const int* cellStart, const
             for (int k = k0; k <= k1; ++k)
             {
                 cc[m] = k;
+                dd[m] = k - c[a];
                 ss[m] = 0;
                 ++m;
             }
@@ -138,11 +156,21 @@ SPH_HD void forEachNeighbourRange(const CellGrid& g, const int* cellStart, const
                 const int end = cellStart[row + xe[r] + 1];
                 if (begin < end)
                 {
-                    visit(begin, end, dvec(xs[r], ys[iy], zs[iz]));
+                    visit(NeighbourRow{begin, end, dvec(xs[r], ys[iy], zs[iz]), xw[r], yd[iy], zd[iz]});
                 }
             }
         }
     }
+}
+
+//- Visit the cell ranges holding the candidate neighbours of xi:
+//  visit(begin, end, shift) over positions [begin, end) of the sorted order.
+template<class Visit>
+SPH_HD void forEachNeighbourRange(const CellGrid& g, const int* cellStart, const dvec& xi, Visit&& visit)
+{
+    int c[3];
+    g.cellCoords(xi, c);
+    forEachNeighbourRow(g, cellStart, c, [&](const NeighbourRow& row) { visit(row.begin, row.end, row.shift); });
 }
 
 class CellList

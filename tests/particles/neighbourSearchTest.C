@@ -187,3 +187,64 @@ TEST(NeighbourSearch, mergedRows)
     cl.forEachNeighbourRange(dvec(0.55, 0, 0.01), [&](int, int, const dvec&) { ++ranges; });
     EXPECT_EQ(ranges, 2);   // bottom row of the box
 }
+
+// The row offsets of forEachNeighbourRow rebuild the pair vector from positions
+// relative to each particle's cell corner (the CUDA back end's float copies):
+// xi - (xj + shift) equals (li - lj) - ((cx_j + xWrap - cx_i) csx, dy csy, dz csz)
+// for every candidate, on fully periodic and walled 3-D grids and a 2-D channel
+// whose seam is crossed, with particles outside the box (clamped cells) too.
+TEST(NeighbourSearch, rowOffsetsRebuildThePairVector)
+{
+    struct Case { dvec lo, hi; int dim; std::array<bool, 3> periodic; };
+    const Case cases[] = {
+        {dvec(0, 0, 0), dvec(1, 1, 1), 3, {true, true, true}},
+        {dvec(-0.3, 0.1, 0), dvec(0.9, 0.8, 0.7), 3, {false, true, false}},
+        {dvec(0, 0, -0.1), dvec(2000, 0, 1.2), 2, {true, false, false}},
+    };
+    std::mt19937 gen(11);
+    for (const Case& c : cases)
+    {
+        const CellGrid g(c.lo, c.hi, 0.1, c.dim, c.periodic);
+        std::uniform_real_distribution<double> u(-0.05, 1.05);
+        std::vector<dvec> x;
+        for (int i = 0; i < 3000; ++i)
+        {
+            dvec p(c.lo.x + u(gen) * (c.hi.x - c.lo.x), c.dim == 3 ? c.lo.y + u(gen) * (c.hi.y - c.lo.y) : 0.0,
+                   c.lo.z + u(gen) * (c.hi.z - c.lo.z));
+            if (c.hi.x > 100) p.x = c.lo.x + (u(gen) < 0.5 ? 0.3 * u(gen) : c.hi.x - 0.3 * u(gen));   // near the seam
+            g.wrap(p);
+            x.push_back(p);
+        }
+        CellList cl;
+        cl.build(x, g);
+        const auto local = [&](const dvec& p, int a, int cell) {
+            const double v = a == 0 ? p.x : (a == 1 ? p.y : p.z);
+            return v - (g.lo_[a] + cell * g.cs_[a]);
+        };
+        double worst = 0;
+        std::size_t visited = 0;
+        for (std::size_t i = 0; i < x.size(); i += 7)
+        {
+            int ci[3];
+            g.cellCoords(x[i], ci);
+            forEachNeighbourRow(g, cl.cellStart().data(), ci, [&](const NeighbourRow& row) {
+                for (int m = row.begin; m < row.end; ++m)
+                {
+                    const dvec& xj = x[cl.sorted()[m]];
+                    int cj[3];
+                    g.cellCoords(xj, cj);
+                    const dvec expected = x[i] - (xj + row.shift);
+                    const dvec rebuilt(local(x[i], 0, ci[0]) - local(xj, 0, cj[0]) - (cj[0] + row.xWrap - ci[0]) * g.cs_[0],
+                                       local(x[i], 1, ci[1]) - local(xj, 1, cj[1]) - row.dy * g.cs_[1],
+                                       local(x[i], 2, ci[2]) - local(xj, 2, cj[2]) - row.dz * g.cs_[2]);
+                    worst = std::max(worst, std::sqrt(magSqr(expected - rebuilt)));
+                    ++visited;
+                }
+            });
+        }
+        EXPECT_GT(visited, 1000u);
+        // double round-off of positions up to 2 km: 1e-9 m is ~1e7 ulps at 1 m
+        // and far below any shift (>= one cell, 0.1 m) a wrong offset would give.
+        EXPECT_LT(worst, 1e-9) << "grid of dimension " << c.dim << " up to x = " << c.hi.x;
+    }
+}
