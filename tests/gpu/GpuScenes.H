@@ -149,7 +149,11 @@ inline Scene periodicChannel2D(double dx = 0.01)
     s.g = dvec(9.81 * 0.01, 0, -9.81 * std::sqrt(1 - 1e-4));
     addPatch(s, "bed", 9.81 * 0.1 * 2, true, 0.004);
     addLine(c.boundary, dvec(0, 0, 0), dvec(0.4 - s.dxc, 0, 0), s.dxc, 0);
-    addBlock(c.fluid, s, dvec(0, 0, 0.5 * dx), dvec(0.4, 0, 0.1 + 0.5 * dx), 0.1 + 0.5 * dx, 0, 0, rvec(1, 0, 0));
+    // Jittered by 0.1 dx: on the exact lattice, pairs sit exactly at the support
+    // radius and first-layer particles exactly r0 above a bed particle, where the
+    // last float ulp (FMA contraction on the GPU, not in g++) switches a pair or
+    // the friction on or off; off the lattice both back ends see the same pairs.
+    addBlock(c.fluid, s, dvec(0, 0, 0.5 * dx), dvec(0.4, 0, 0.1 + 0.5 * dx), 0.1 + 0.5 * dx, 0.1, 0, rvec(1, 0, 0), 7u);
     return c;
 }
 

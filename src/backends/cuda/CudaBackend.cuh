@@ -2,25 +2,34 @@
 // SPH_HD), looped on the GPU. Included by the CudaBackend*.cu files only.
 //
 // Device data, structure of arrays, fluid by particle index:
-//   x, x0 (double3 as dvec), U, v0, acc (float3 as rvec), rho, rho0, p, mass,
-//   drho (float), id (int64), FluidPoint per particle (rebuilt each evaluation),
-//   cell keys and indices (unsorted and sorted), per-particle DeviceLimits, one
-//   scratch buffer for re-sorting; the static boundary (x, patch) sorted into its
-//   cell order once at construction, with its cell starts.
+//   x, x0 (double3 as dvec), U, v0, acc (rvec), rho, rho0, mass, drho (real),
+//   id (int64), cell keys and the sorted order (int); two work arrays rebuilt in
+//   cell order at every evaluation: pos (real4: the position relative to its
+//   cell's corner, and the cell's x coordinate) and points (two real4: what a
+//   neighbour's pair term reads). Between evaluations the work arrays double as
+//   the sort's alternate buffers and the reorder's scratch, so 164 bytes a fluid
+//   particle (float build) is all. The static boundary is packed once, in its cell
+//   order, as pos (w = cx*32 + patch), with its cell starts.
 //
-// One force evaluation:
-//   prepare       p = EOS(rho), FluidPoint, cell key (CellGrid::cellIndex), index
+// One force evaluation (5 launches + CUB's sort):
+//   cellKey       cell key (CellGrid::cellIndex) and index of every particle
 //   sort          CUB radix sort of (cell, index): stable, so the order within a
 //                 cell is the index order, as CellList's counting sort
 //   cellStarts    begin of each cell in the sorted order
-//   evaluate      one thread per sorted position k (i = sorted[k], so a warp works
-//                 on neighbouring particles): FluidPair::operator() over
-//                 forEachNeighbourRange (full stencil, gather: no atomics), then
-//                 gravity, Lennard-Jones and friction over the boundary cells, as
-//                 CpuBackend::finishParticle; acc, drho and the limit terms
-//   reduce        cub::DeviceReduce of the limit terms, copied to the host
+//   gatherPoints  pos and points in cell order (k = sorted position)
+//   evaluate      one thread per sorted position k: the rows of cells around it
+//                 (forEachNeighbourRow, x-rows merged) read pos/points
+//                 contiguously; the pair vector is rebuilt in float from the
+//                 cell-relative positions and small integer cell offsets;
+//                 FluidPair::operator() (gather: no atomics), then gravity,
+//                 Lennard-Jones and friction over the boundary rows, as
+//                 CpuBackend::finishParticle; acc and drho by particle index;
+//                 the step limits reduced warp by warp into one accumulator
+//                 (atomics), which the host copies back (24 bytes).
 // The update rules (sph/integrators/ParticleUpdates.H) run one thread per
 // particle, then wrap periodic positions and move x0 by the same offset.
+// reorder() (every reorderInterval steps) permutes the state into cell order,
+// so that the gathers above read nearly contiguous memory.
 #pragma once
 
 #include "CudaPrimitives.H"
@@ -30,6 +39,7 @@
 #include "solver/SceneParameters.H"
 
 #include "CellList.H"
+#include "error/error.H"
 #include "ParticleSet.H"
 
 #include "sph/boundary/LennardJonesMonaghan1994.H"
@@ -41,6 +51,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <iostream>
 #include <string>
 #include <type_traits>
@@ -66,20 +77,48 @@ struct FluidState
     const real* drho;
 };
 
-static __global__ void prepareKernel(int n, CellGrid grid, TaitEquationOfState eos, const dvec* __restrict__ x,
-                              const rvec* __restrict__ U, const real* __restrict__ rho, const real* __restrict__ mass,
-                              real* __restrict__ p, FluidPoint* __restrict__ points, int* __restrict__ key,
-                              int* __restrict__ index)
+//- A fluid particle's values for its neighbours' pair terms, in cell order,
+//  packed in two 16-byte words (v, rho) and (P/rho^2, c, m, m/rho): the loop
+//  over candidates loads them with two vector loads.
+template<class T> struct Packed4;
+template<> struct Packed4<float> { using type = float4; };
+template<> struct Packed4<double> { using type = double4_32a; };
+using real4 = typename Packed4<real>::type;
+
+struct alignas(16) PackedPoint
 {
-    const int i = int(blockIdx.x * blockDim.x + threadIdx.x);
-    if (i >= n) return;
-    const real r = rho[i];
-    const real pr = eos.pressure(r);
-    p[i] = pr;
-    const real m = mass[i];
-    points[i] = FluidPoint{U[i], r, pr / (r * r), eos.soundSpeed(r), m, m / r};
-    key[i] = grid.cellIndex(x[i]);
-    index[i] = i;
+    real4 a, b;
+    SPH_HD FluidPoint unpack() const { return FluidPoint{rvec(a.x, a.y, a.z), a.w, b.x, b.y, b.z, b.w}; }
+};
+
+//- Position relative to the lower corner of its cell (x, y, z, as real: exact
+//  to a float ulp of the cell size however far from the origin), and the
+//  cell's coordinate along x (w, as int bits; for the boundary cx*32 + patch).
+//  Two particles' pair vector is rebuilt from these and the small integer
+//  cell offsets of the visited row (NeighbourRow).
+SPH_HD real4 cellRelative(const CellGrid& g, const dvec& x, int tag)
+{
+    int c[3];
+    g.cellCoords(x, c);
+    real4 p;
+    p.x = real(x.x - (g.lo_[0] + c[0] * g.cs_[0]));
+    p.y = real(x.y - (g.lo_[1] + c[1] * g.cs_[1]));
+    p.z = real(x.z - (g.lo_[2] + c[2] * g.cs_[2]));
+#ifdef __CUDA_ARCH__
+    if constexpr (sizeof(real) == 4) p.w = __int_as_float(tag); else p.w = __longlong_as_double((long long)tag);
+#else
+    p.w = real(tag);
+#endif
+    return p;
+}
+
+SPH_HD int tagOf(const real4& p)
+{
+#ifdef __CUDA_ARCH__
+    if constexpr (sizeof(real) == 4) return __float_as_int(p.w); else return int(__double_as_longlong(p.w));
+#else
+    return int(p.w);
+#endif
 }
 
 static __global__ void cellKeyKernel(int n, CellGrid grid, const dvec* __restrict__ x, int* __restrict__ key,
@@ -90,6 +129,47 @@ static __global__ void cellKeyKernel(int n, CellGrid grid, const dvec* __restric
     key[i] = grid.cellIndex(x[i]);
     index[i] = i;
 }
+
+//- After the sort: the cell-ordered copies of what neighbours read (k is the
+//  sorted position, i = sorted[k] the particle).
+static __global__ void gatherPointsKernel(int n, CellGrid grid, TaitEquationOfState eos, const int* __restrict__ sorted,
+                                          const dvec* __restrict__ x, const rvec* __restrict__ U,
+                                          const real* __restrict__ rho, const real* __restrict__ mass,
+                                          real4* __restrict__ pos, PackedPoint* __restrict__ points)
+{
+    const int k = int(blockIdx.x * blockDim.x + threadIdx.x);
+    if (k >= n) return;
+    const int i = sorted[k];
+    const dvec xi = x[i];
+    const real r = rho[i];
+    const real m = mass[i];
+    const rvec v = U[i];
+    const real P = eos.pressure(r);
+    pos[k] = cellRelative(grid, xi, grid.axisCell(xi.x, 0));
+    PackedPoint pp;
+    pp.a = real4{v.x, v.y, v.z, r};
+    pp.b = real4{P / (r * r), eos.soundSpeed(r), m, m / r};
+    points[k] = pp;
+}
+
+//- The static boundary in cell order: cell-relative positions, w = cx*32 + patch.
+static __global__ void packBoundaryKernel(int n, CellGrid grid, const dvec* __restrict__ x, const int* __restrict__ patch,
+                                          real4* __restrict__ pos)
+{
+    const int j = int(blockIdx.x * blockDim.x + threadIdx.x);
+    if (j >= n) return;
+    pos[j] = cellRelative(grid, x[j], grid.axisCell(x[j].x, 0) * 32 + patch[j]);
+}
+
+//- The step limits of one evaluation, reduced on the device: max |a|^2, max mu,
+//  max |v|^2 as the bits of non-negative floats (ordered as unsigned ints) and
+//  the pair count.
+struct LimitAccumulator
+{
+    unsigned acc2, mu, speed2;
+    unsigned pad;
+    unsigned long long pairs;
+};
 
 template<class Pair, class Friction>
 struct EvaluateArgs
@@ -103,66 +183,102 @@ struct EvaluateArgs
     const LennardJonesMonaghan1994* lj;
     const int* cellStart;        //!< fluid cells (this evaluation)
     const int* sorted;           //!< fluid indices in cell order
-    const dvec* x;
-    const FluidPoint* points;
+    const dvec* x;               //!< by particle index
+    const real4* pos;            //!< by sorted position (cellRelative)
+    const PackedPoint* points;   //!< by sorted position
     int nBoundary;
     const int* boundaryCellStart;
-    const dvec* boundaryX;       //!< in cell order
-    const int* boundaryPatch;
+    const real4* boundaryPos;    //!< in cell order, w = cx*32 + patch
     rvec* acc;
     real* drho;
-    DeviceLimits* limits;        //!< by sorted position
+    LimitAccumulator* limits;
 };
+
+//- Pair vector x_A - x_B from cell-relative positions: B in a row dy, dz cells
+//  away, along x cxB + xWrap - cxA cells away (NeighbourRow).
+struct RowOffset
+{
+    real oy, oz;       //!< dy cs_y, dz cs_z
+    int xWrapMinusA;   //!< xWrap - cxA
+    real csx;
+    SPH_HD rvec pairVector(const real4& A, const real4& B, int cxB) const
+    {
+        return rvec(A.x - B.x - real(cxB + xWrapMinusA) * csx, A.y - B.y - oy, A.z - B.z - oz);
+    }
+};
+
+SPH_HD RowOffset rowOffset(const CellGrid& g, const NeighbourRow& row, int cxA)
+{
+    return RowOffset{real(row.dy * g.cs_[1]), real(row.dz * g.cs_[2]), row.xWrap - cxA, real(g.cs_[0])};
+}
+
+__device__ inline void warpMaxAtomic(unsigned* target, unsigned v)
+{
+    for (int o = 16; o > 0; o >>= 1) v = max(v, __shfl_xor_sync(0xffffffffu, v, o));
+    if ((threadIdx.x & 31) == 0 && v) atomicMax(target, v);
+}
 
 template<class Pair, class Friction>
 __global__ void __launch_bounds__(blockSize) evaluateKernel(const EvaluateArgs<Pair, Friction> a)
 {
     const int k = int(blockIdx.x * blockDim.x + threadIdx.x);
-    if (k >= a.n) return;
-    const int i = a.sorted[k];
-    const dvec xi = a.x[i];
-    const FluidPoint A = a.points[i];
-    const real support2 = a.pair.kernel.support2();
+    DeviceLimits l;
+    if (k < a.n)
+    {
+        const int i = a.sorted[k];
+        int c[3];
+        a.grid.cellCoords(a.x[i], c);
+        const real4 pa = a.pos[k];
+        const FluidPoint A = a.points[k].unpack();
+        const real support2 = a.pair.kernel.support2();
 
-    FluidRates rates;
-    forEachNeighbourRange(a.grid, a.cellStart, xi, [&](int begin, int end, const dvec& shift) {
-        const dvec xs = xi - shift;
-        for (int m = begin; m < end; ++m)
-        {
-            const int j = a.sorted[m];
-            const rvec r(xs - a.x[j]);
-            const real r2 = magSqr(r);
-            if (r2 < support2 && j != i) a.pair(A, a.points[j], r, r2, rates);
-        }
-    });
-
-    // Gravity and the boundary (CpuBackend::finishParticle).
-    rvec acc = rates.acc + a.g;
-    unsigned touched = 0;   // friction patches this particle interacts with
-    if (a.nBoundary > 0)
-        forEachNeighbourRange(a.grid, a.boundaryCellStart, xi, [&](int begin, int end, const dvec& shift) {
-            const dvec xs = xi - shift;
-            for (int j = begin; j < end; ++j)
+        FluidRates rates;
+        forEachNeighbourRow(a.grid, a.cellStart, c, [&](const NeighbourRow& row) {
+            const RowOffset o = rowOffset(a.grid, row, c[0]);
+            for (int m = row.begin; m < row.end; ++m)
             {
-                const rvec r(xs - a.boundaryX[j]);
+                const real4 pb = a.pos[m];
+                const rvec r = o.pairVector(pa, pb, tagOf(pb));
                 const real r2 = magSqr(r);
-                const int patch = a.boundaryPatch[j];
-                if (r2 < a.ljRange2) acc += a.lj[patch].factor(r2) * r;
-                if constexpr (Friction::enabled)
-                    if (a.friction.touches(patch, r2)) touched |= 1u << patch;
+                if (r2 < support2 && m != k) a.pair(A, a.points[m].unpack(), r, r2, rates);
             }
         });
-    if constexpr (Friction::enabled)
-        if (touched) acc += a.friction.acceleration(A.v, touched);
 
-    a.acc[i] = acc;
-    a.drho[i] = rates.drho;
-    DeviceLimits l;
-    l.acc2 = magSqr(acc);
-    l.mu = rates.muMax;
-    l.speed2 = magSqr(A.v);
-    l.pairs = rates.pairs;
-    a.limits[k] = l;
+        // Gravity and the boundary (CpuBackend::finishParticle).
+        rvec acc = rates.acc + a.g;
+        unsigned touched = 0;   // friction patches this particle interacts with
+        if (a.nBoundary > 0)
+            forEachNeighbourRow(a.grid, a.boundaryCellStart, c, [&](const NeighbourRow& row) {
+                const RowOffset o = rowOffset(a.grid, row, c[0]);
+                for (int j = row.begin; j < row.end; ++j)
+                {
+                    const real4 pb = a.boundaryPos[j];
+                    const int tag = tagOf(pb);
+                    const rvec r = o.pairVector(pa, pb, tag >> 5);
+                    const real r2 = magSqr(r);
+                    const int patch = tag & 31;
+                    if (r2 < a.ljRange2) acc += a.lj[patch].factor(r2) * r;
+                    if constexpr (Friction::enabled)
+                        if (a.friction.touches(patch, r2)) touched |= 1u << patch;
+                }
+            });
+        if constexpr (Friction::enabled)
+            if (touched) acc += a.friction.acceleration(A.v, touched);
+
+        a.acc[i] = acc;
+        a.drho[i] = rates.drho;
+        l.acc2 = magSqr(acc);
+        l.mu = rates.muMax;
+        l.speed2 = magSqr(A.v);
+        l.pairs = rates.pairs;
+    }
+    // One atomic per warp and limit (no per-particle array, no second pass).
+    warpMaxAtomic(&a.limits->acc2, __float_as_uint(float(l.acc2)));
+    warpMaxAtomic(&a.limits->mu, __float_as_uint(float(l.mu)));
+    warpMaxAtomic(&a.limits->speed2, __float_as_uint(float(l.speed2)));
+    unsigned long long pairs = l.pairs;
+    for (int o = 16; o > 0; o >>= 1) pairs += __shfl_xor_sync(0xffffffffu, pairs, o);
+    if ((threadIdx.x & 31) == 0 && pairs) atomicAdd(&a.limits->pairs, pairs);
 }
 
 //- An update rule over every fluid particle, then the periodic wrap; x0 moves
@@ -234,13 +350,6 @@ static __global__ void scaleVelocityKernel(int n, real f, rvec* __restrict__ U, 
     v0[i] *= f;
 }
 
-static __global__ void pressureKernel(int n, TaitEquationOfState eos, const real* __restrict__ rho, real* __restrict__ p)
-{
-    const int i = int(blockIdx.x * blockDim.x + threadIdx.x);
-    if (i >= n) return;
-    p[i] = eos.pressure(rho[i]);
-}
-
 template<class T>
 __global__ void gatherKernel(int n, const int* __restrict__ order, const T* __restrict__ in, T* __restrict__ out)
 {
@@ -283,8 +392,20 @@ public:
             cells.build(b.x, grid_);
             b.applyPermutation(cells.order());
             nBoundary_ = int(b.size());
-            boundaryX_.upload(b.x);
-            boundaryPatch_.upload(b.patch);
+            for (const int patch : b.patch)
+                if (patch < 0 || patch >= 32) throw FatalError("cuda back end: at most 32 boundary patches");
+            DeviceArray<dvec> bx;
+            DeviceArray<int> bp;
+            bx.upload(b.x);
+            bp.upload(b.patch);
+            boundaryPos_.resize(b.size());
+            if (nBoundary_ > 0)
+            {
+                cudaKernels::packBoundaryKernel<<<cudaKernels::blocks(nBoundary_), cudaKernels::blockSize>>>(
+                    nBoundary_, grid_, bx.data(), bp.data(), boundaryPos_.data());
+                SPH_CUDA_LAUNCHED("packBoundaryKernel");
+                SPH_CUDA(cudaDeviceSynchronize());
+            }
             boundaryCellStart_.upload(cells.cellStart());
         }
 
@@ -294,16 +415,16 @@ public:
         x_.upload(x);
         U_.upload(fluid.U);
         rho_.upload(fluid.rho);
-        p_.upload(fluid.p);
         mass_.upload(fluid.mass);
         id_.upload(fluid.id);
         const std::size_t n = std::size_t(n_);
         x0_.resize(n); v0_.resize(n); rho0_.resize(n);
-        acc_.resize(n); drho_.resize(n); points_.resize(n);
-        key_.resize(n); keySorted_.resize(n); index_.resize(n); sorted_.resize(n);
-        limits_.resize(n); scratch_.resize(n * sizeof(dvec));
+        acc_.resize(n); drho_.resize(n); points_.resize(n); pos_.resize(n);
+        key_.resize(n); sorted_.resize(n);
+        static_assert(sizeof(cudaKernels::PackedPoint) >= sizeof(dvec) && sizeof(cudaKernels::real4) >= sizeof(int),
+                      "the work arrays double as the sort's and the permutation's scratch");
         cellStart_.resize(std::size_t(nCells_) + 1);
-        limitsOut_.resize(1);
+        limits_.resize(1);
         // Defined start-of-step state and rates (as the CPU's value-initialised vectors).
         SPH_CUDA(cudaMemset(x0_.data(), 0, x0_.bytes()));
         SPH_CUDA(cudaMemset(v0_.data(), 0, v0_.bytes()));
@@ -326,25 +447,28 @@ public:
     {
         using namespace cudaKernels;
         if (n_ == 0) return StepLimits();
-        prepareKernel<<<blocks(n_), blockSize>>>(n_, grid_, eos_, x_.data(), U_.data(), rho_.data(), mass_.data(),
-                                                 p_.data(), points_.data(), key_.data(), index_.data());
-        SPH_CUDA_LAUNCHED("prepareKernel");
+        cellKeyKernel<<<blocks(n_), blockSize>>>(n_, grid_, x_.data(), key_.data(), indexScratch());
+        SPH_CUDA_LAUNCHED("cellKeyKernel");
         sortByCell();
+        gatherPointsKernel<<<blocks(n_), blockSize>>>(n_, grid_, eos_, sorted_.data(), x_.data(), U_.data(),
+                                                      rho_.data(), mass_.data(), pos_.data(), points_.data());
+        SPH_CUDA_LAUNCHED("gatherPointsKernel");
 
+        SPH_CUDA(cudaMemsetAsync(limits_.data(), 0, sizeof(LimitAccumulator)));
         const EvaluateArgs<Pair, Friction> a{n_, grid_, pair_, friction_, g_, ljRange2_, lj_.data(),
-                                             cellStart_.data(), sorted_.data(), x_.data(), points_.data(),
-                                             nBoundary_, boundaryCellStart_.data(), boundaryX_.data(),
-                                             boundaryPatch_.data(), acc_.data(), drho_.data(), limits_.data()};
+                                             cellStart_.data(), sorted_.data(), x_.data(), pos_.data(),
+                                             points_.data(), nBoundary_, boundaryCellStart_.data(),
+                                             boundaryPos_.data(), acc_.data(), drho_.data(), limits_.data()};
         evaluateKernel<Pair, Friction><<<blocks(n_), blockSize>>>(a);
         SPH_CUDA_LAUNCHED("evaluateKernel");
 
-        cudaPrimitives::reduceLimits(limits_.data(), n_, limitsOut_.data(), cubTemp_);
-        DeviceLimits l;
-        SPH_CUDA(cudaMemcpy(&l, limitsOut_.data(), sizeof l, cudaMemcpyDeviceToHost));
+        LimitAccumulator l;
+        SPH_CUDA(cudaMemcpy(&l, limits_.data(), sizeof l, cudaMemcpyDeviceToHost));
+        const auto asFloat = [](unsigned bits) { float f; std::memcpy(&f, &bits, sizeof f); return double(f); };
         StepLimits limits;
-        limits.maxAcc = std::sqrt(double(l.acc2));
-        limits.maxMu = double(l.mu);
-        limits.maxSpeed = std::sqrt(double(l.speed2));
+        limits.maxAcc = std::sqrt(asFloat(l.acc2));
+        limits.maxMu = asFloat(l.mu);
+        limits.maxSpeed = std::sqrt(asFloat(l.speed2));
         limits.pairs = l.pairs;
         return limits;
     }
@@ -376,13 +500,12 @@ public:
     {
         using namespace cudaKernels;
         if (n_ == 0) return;
-        cellKeyKernel<<<blocks(n_), blockSize>>>(n_, grid_, x_.data(), key_.data(), index_.data());
+        cellKeyKernel<<<blocks(n_), blockSize>>>(n_, grid_, x_.data(), key_.data(), indexScratch());
         SPH_CUDA_LAUNCHED("cellKeyKernel");
-        cudaPrimitives::sortPairs(key_.data(), keySorted_.data(), index_.data(), sorted_.data(), n_, keyBits_, cubTemp_);
+        sortByCell();
         permute(x_);
         permute(U_);
         permute(rho_);
-        permute(p_);
         permute(mass_);
         permute(id_);
         permute(x0_);
@@ -392,16 +515,12 @@ public:
 
     void download(ParticleSet& out) override
     {
-        if (n_ > 0)
-        {
-            cudaKernels::pressureKernel<<<cudaKernels::blocks(n_), cudaKernels::blockSize>>>(n_, eos_, rho_.data(), p_.data());
-            SPH_CUDA_LAUNCHED("pressureKernel");
-        }
         out = ParticleSet(name_);
         x_.download(out.x);
         U_.download(out.U);
         rho_.download(out.rho);
-        p_.download(out.p);
+        out.p.resize(out.rho.size());   // the equation of state on the host (no device array for p)
+        for (std::size_t i = 0; i < out.rho.size(); ++i) out.p[i] = eos_.pressure(out.rho[i]);
         mass_.download(out.mass);
         id_.download(out.id);
         out.patch.assign(std::size_t(n_), ParticleSet::fluidPatch);
@@ -417,8 +536,9 @@ public:
     //  cells and CUB's scratch).
     std::size_t bytesPerParticle() const
     {
-        return sizeof(dvec) * 2 + sizeof(rvec) * 3 + sizeof(real) * 5 + sizeof(std::int64_t) + sizeof(FluidPoint)
-             + sizeof(int) * 4 + sizeof(DeviceLimits) + sizeof(dvec);
+        // x, x0; U, v0, acc; rho, rho0, mass, drho; id; key, sorted; the cell-ordered work arrays
+        return sizeof(dvec) * 2 + sizeof(rvec) * 3 + sizeof(real) * 4 + sizeof(std::int64_t) + sizeof(int) * 2
+             + sizeof(cudaKernels::real4) + sizeof(cudaKernels::PackedPoint);
     }
 
 private:
@@ -432,18 +552,26 @@ private:
         SPH_CUDA_LAUNCHED("updateKernel");
     }
 
-    //- Cell keys in key_, indices in index_ -> sorted_ and cellStart_.
+    //- The sort's input indices live in the points array (free until gatherPoints).
+    int* indexScratch() { return reinterpret_cast<int*>(points_.data()); }
+
+    //- Cell keys in key_, indices in indexScratch() -> sorted_ and cellStart_.
+    //  CUB's double-buffer sort: the alternate keys live in pos_ (free until
+    //  gatherPoints), so the sort needs no array of its own.
     void sortByCell()
     {
-        cudaPrimitives::sortPairs(key_.data(), keySorted_.data(), index_.data(), sorted_.data(), n_, keyBits_, cubTemp_);
-        cudaPrimitives::cellStarts(keySorted_.data(), n_, nCells_, cellStart_.data());
+        const cudaPrimitives::SortedPairs r = cudaPrimitives::sortPairs(
+            key_.data(), reinterpret_cast<int*>(pos_.data()), indexScratch(), sorted_.data(), n_, keyBits_, cubTemp_);
+        if (r.values != sorted_.data())
+            SPH_CUDA(cudaMemcpyAsync(sorted_.data(), r.values, sizeof(int) * std::size_t(n_), cudaMemcpyDeviceToDevice));
+        cudaPrimitives::cellStarts(r.keys, n_, nCells_, cellStart_.data());
     }
 
-    //- a <- a[sorted_] through the scratch buffer.
+    //- a <- a[sorted_] through the points array (free outside evaluate()).
     template<class T>
     void permute(DeviceArray<T>& a)
     {
-        T* tmp = reinterpret_cast<T*>(scratch_.data());
+        T* tmp = reinterpret_cast<T*>(points_.data());
         cudaKernels::gatherKernel<T><<<cudaKernels::blocks(n_), cudaKernels::blockSize>>>(n_, sorted_.data(), a.data(), tmp);
         SPH_CUDA_LAUNCHED("gatherKernel");
         SPH_CUDA(cudaMemcpy(a.data(), tmp, a.bytes(), cudaMemcpyDeviceToDevice));
@@ -460,17 +588,18 @@ private:
     std::string name_;
 
     DeviceArray<LennardJonesMonaghan1994> lj_;
-    DeviceArray<dvec> boundaryX_;
-    DeviceArray<int> boundaryPatch_, boundaryCellStart_;
+    DeviceArray<cudaKernels::real4> boundaryPos_;
+    DeviceArray<int> boundaryCellStart_;
 
     DeviceArray<dvec> x_, x0_;
     DeviceArray<rvec> U_, v0_, acc_;
-    DeviceArray<real> rho_, rho0_, p_, mass_, drho_;
+    DeviceArray<real> rho_, rho0_, mass_, drho_;
     DeviceArray<std::int64_t> id_;
-    DeviceArray<FluidPoint> points_;
-    DeviceArray<int> key_, keySorted_, index_, sorted_, cellStart_;
-    DeviceArray<DeviceLimits> limits_, limitsOut_;
-    DeviceArray<unsigned char> scratch_, cubTemp_;
+    DeviceArray<cudaKernels::real4> pos_;             //!< cell order, rebuilt each evaluation
+    DeviceArray<cudaKernels::PackedPoint> points_;    //!< cell order, rebuilt each evaluation
+    DeviceArray<int> key_, sorted_, cellStart_;
+    DeviceArray<cudaKernels::LimitAccumulator> limits_;
+    DeviceArray<unsigned char> cubTemp_;
     mutable std::vector<dvec> hostX_;
 };
 } // namespace sphFoam

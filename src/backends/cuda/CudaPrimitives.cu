@@ -1,7 +1,6 @@
 #include "CudaPrimitives.H"
 
 #include <cub/device/device_radix_sort.cuh>
-#include <cub/device/device_reduce.cuh>
 
 namespace sphFoam::cudaPrimitives
 {
@@ -16,19 +15,6 @@ __global__ void cellStartKernel(const int* __restrict__ key, int n, int nCells, 
     for (int c = prev + 1; c <= cur; ++c) cellStart[c] = k;
 }
 
-struct CombineLimits
-{
-    __host__ __device__ DeviceLimits operator()(const DeviceLimits& a, const DeviceLimits& b) const
-    {
-        DeviceLimits r;
-        r.acc2 = a.acc2 > b.acc2 ? a.acc2 : b.acc2;
-        r.mu = a.mu > b.mu ? a.mu : b.mu;
-        r.speed2 = a.speed2 > b.speed2 ? a.speed2 : b.speed2;
-        r.pairs = a.pairs + b.pairs;
-        return r;
-    }
-};
-
 void ensure(DeviceArray<unsigned char>& temp, std::size_t bytes)
 {
     if (temp.size() < bytes) temp.resize(bytes);
@@ -42,15 +28,17 @@ int keyBits(int nCells)
     return bits;
 }
 
-void sortPairs(const int* keysIn, int* keysOut, const int* valuesIn, int* valuesOut, int n, int endBit,
-               DeviceArray<unsigned char>& temp)
+SortedPairs sortPairs(int* keys, int* keysAlt, int* values, int* valuesAlt, int n, int endBit,
+                      DeviceArray<unsigned char>& temp)
 {
-    if (n == 0) return;
+    if (n == 0) return SortedPairs{keys, values};
+    cub::DoubleBuffer<int> k(keys, keysAlt), v(values, valuesAlt);
     std::size_t bytes = 0;
-    SPH_CUDA(cub::DeviceRadixSort::SortPairs(nullptr, bytes, keysIn, keysOut, valuesIn, valuesOut, n, 0, endBit));
+    SPH_CUDA(cub::DeviceRadixSort::SortPairs(nullptr, bytes, k, v, n, 0, endBit));
     ensure(temp, bytes);
     bytes = temp.size();
-    SPH_CUDA(cub::DeviceRadixSort::SortPairs(temp.data(), bytes, keysIn, keysOut, valuesIn, valuesOut, n, 0, endBit));
+    SPH_CUDA(cub::DeviceRadixSort::SortPairs(temp.data(), bytes, k, v, n, 0, endBit));
+    return SortedPairs{k.Current(), v.Current()};
 }
 
 void cellStarts(const int* sortedKeys, int n, int nCells, int* cellStart)
@@ -60,12 +48,4 @@ void cellStarts(const int* sortedKeys, int n, int nCells, int* cellStart)
     SPH_CUDA_LAUNCHED("cellStartKernel");
 }
 
-void reduceLimits(const DeviceLimits* in, int n, DeviceLimits* deviceOut, DeviceArray<unsigned char>& temp)
-{
-    std::size_t bytes = 0;
-    SPH_CUDA(cub::DeviceReduce::Reduce(nullptr, bytes, in, deviceOut, n, CombineLimits(), DeviceLimits()));
-    ensure(temp, bytes);
-    bytes = temp.size();
-    SPH_CUDA(cub::DeviceReduce::Reduce(temp.data(), bytes, in, deviceOut, n, CombineLimits(), DeviceLimits()));
-}
 } // namespace sphFoam::cudaPrimitives
