@@ -65,13 +65,20 @@ OpenChannelResult analyseOpenChannel(const ParticleSet& fluid, const OpenChannel
     r.CalphaDaDesign = (in.CalphaSlope * in.alpha + in.CalphaIntercept) * r.Da;
     r.Fr = r.V / std::sqrt(g * r.H);
 
-    // Profile in layers of dx above the bed (volume-weighted means).
-    const int layers = std::max(1, int(std::ceil(r.H / in.dx)));
+    // Profile in layers of dx above the bed (volume-weighted means). The layers
+    // are centred on the lowest particle's height and every dx above it: the
+    // particles sit in layers dx apart, so edges through the layers (at
+    // multiples of dx when the first layer is r0 = dx above the bed) would split
+    // each layer between two bins.
+    double zLow = 1e300;
+    for (const auto& x : fluid.x) zLow = std::min(zLow, x.z);
+    const double zEdge = std::max(0.0, zLow - 0.5 * in.dx);
+    const int layers = std::max(1, int(std::ceil(r.H / in.dx)) + 1);
     std::vector<double> vol(layers, 0), mom(layers, 0), zsum(layers, 0);
     for (std::size_t i = 0; i < fluid.size(); ++i)
     {
-        const int k = int(std::floor(fluid.x[i].z / in.dx));
-        if (k < 0 || k >= layers) continue;
+        const int k = std::max(0, int(std::floor((fluid.x[i].z - zEdge) / in.dx)));
+        if (k >= layers) continue;
         const double V = double(fluid.mass[i]) / double(fluid.rho[i]);
         vol[k] += V;
         mom[k] += V * double(fluid.U[i].x);
