@@ -1,5 +1,7 @@
 #include "Calibration.H"
 
+#include <cmath>
+
 #include "Ce.H"
 
 #include "dictionary/Dictionary.H"
@@ -35,7 +37,9 @@ Calibration readCalibration(const std::filesystem::path& file)
     c.name = "sphFoam";
     c.file = file.string();
     c.Ce = d.getCheck<double>("Ce", positive, "a positive scalar");
-    c.calpha.slope = d.getCheck<double>("CalphaSlope", positive, "a positive scalar");
+    // A fitted slope may be zero or negative (this solver's Calpha hardly
+    // depends on alpha above 0.01); channelDesign then refuses to infer alpha from dx.
+    c.calpha.slope = d.getCheck<double>("CalphaSlope", [](double v) { return std::isfinite(v); }, "a scalar");
     c.calpha.intercept = d.getCheck<double>("CalphaIntercept", [](double v) { return v >= 0; },
                                             "a non-negative scalar");
     c.source = d.getOrDefault<std::string>("source", "not stated");

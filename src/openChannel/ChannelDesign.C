@@ -83,6 +83,10 @@ void discretisation(const DesignInputs& in, ChannelDesign& d)
         d.dx = *in.dx;
         d.Da = Da(d.dx, d.H);
         d.Calpha = kappa / d.Da;
+        if (!(std::abs(law.slope) > 0))
+            throw DesignError("dx", "cannot set alpha from dx: the calibration's Calpha = " + fmt(law.intercept) +
+                                        " does not depend on alpha (CalphaSlope 0); give alpha instead (the "
+                                        "criterion then gives dx = kappa H / Calpha) or both alpha and dx");
         d.alpha = alphaFromCalpha(law, d.Calpha);
         if (d.alpha < 0)
         {

@@ -1,0 +1,2 @@
+sphfoam_application(channelCalibration channelCalibration.C)
+target_link_libraries(channelCalibration PRIVATE sphFoamOpenChannel sphFoamIO)

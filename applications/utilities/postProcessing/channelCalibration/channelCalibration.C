@@ -1,0 +1,150 @@
+// channelCalibration: this solver's own calibration of the open-channel design
+// (its Table 1) from a sweep of steady periodic channels, the calibration
+// tutorial's runs/<run>/: each run's latest postProcessing/openChannel/<time>/
+// summary.dat and its system/channelDesign (S0). Fits the a/v* law (Eqs. 28-29)
+// and Ce (Eqs. 23-24, consistent with the fitted law; CalibrationFit.H), prints
+// the table and writes, in the case directory:
+//   calibration.dat   one row per run: Crough q H Da vstar n ks a b Ce (Table 1's
+//                     columns) and alpha, a/v*, Calpha, the Ce of the measured a, b
+//   calibration       the fit, in the format of etc/openChannel/calibration
+//                     (copy it there, or name it in channelDesignDict's calibrationFile)
+#include "CalibrationFit.H"
+
+#include "dictionary/Dictionary.H"
+#include "error/error.H"
+#include "log/Banner.H"
+#include "util/AtomicFile.H"
+
+#include <algorithm>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace sphFoam;
+using namespace sphFoam::openChannel;
+
+namespace
+{
+//- The latest analysed time of a run (numeric order), or an empty path.
+fs::path latestSummary(const fs::path& run)
+{
+    const fs::path base = run / "postProcessing" / "openChannel";
+    if (!fs::is_directory(base)) return {};
+    fs::path best;
+    double tBest = -1e300;
+    for (const auto& e : fs::directory_iterator(base))
+    {
+        if (!e.is_directory() || !fs::exists(e.path() / "summary.dat")) continue;
+        try
+        {
+            const double t = std::stod(e.path().filename().string());
+            if (t > tBest) { tBest = t; best = e.path() / "summary.dat"; }
+        }
+        catch (const std::exception&) {}
+    }
+    return best;
+}
+
+CalibrationRun readRun(const fs::path& dir, const fs::path& summary)
+{
+    const Dictionary s = Dictionary::read(summary);
+    const Dictionary design = Dictionary::read(dir / "system" / "channelDesign");
+    CalibrationRun r;
+    r.name = dir.filename().string();
+    r.time = std::stod(summary.parent_path().filename().string());
+    r.S0 = design.get<double>("S0");
+    r.Da = s.get<double>("Da");
+    r.alpha = s.get<double>("alpha");
+    r.Crough = s.get<double>("Crough");
+    r.H = s.get<double>("H");
+    r.V = s.get<double>("V");
+    r.q = s.get<double>("q");
+    r.vstar = s.get<double>("vstar");
+    r.n = s.get<double>("n");
+    r.ks = s.get<double>("ks");
+    r.a = s.get<double>("a");
+    r.b = s.get<double>("b");
+    r.CeMeasured = s.get<double>("Ce");
+    if (!(r.a > 0) || !(r.vstar > 0) || !(r.Da > 0))
+        s.fatal("a", "the run has no log-law fit (a = " + formatScalar(r.a) + "): not a developed channel flow");
+    return r;
+}
+
+std::string calibrationText(const CalibrationFitResult& f, std::size_t nRuns, const std::string& caseName)
+{
+    std::ostringstream os;
+    os << foamFileHeader("dictionary", "calibration", "etc/openChannel").toString() << "\n"
+       << "// sphFoam's calibration of the open-channel design (channelDesign, `calibration sphFoam;`):\n"
+       << "//   d_e = Ce dx                                 (Eq. 24)\n"
+       << "//   Calpha = CalphaSlope alpha + CalphaIntercept (Eq. 29), a/v* = 1/(Calpha Da) (Eq. 28)\n"
+       << "// Written by channelCalibration from " << nRuns << " steady periodic runs of " << caseName << ".\n\n"
+       << "source          \"channelCalibration: " << nRuns << " steady periodic runs of " << caseName
+       << " (Calpha RMS residual " << formatScalar(100 * f.CalphaRms, 3) << " %, Ce " << formatScalar(f.CeMin, 3)
+       << " to " << formatScalar(f.CeMax, 3) << ")\";\n\n"
+       << "Ce              " << formatScalar(f.CeMedian, 6) << ";   // median over the runs (-)\n"
+       << "CalphaSlope     " << formatScalar(f.calpha.slope, 6) << ";   // d Calpha / d alpha (-)\n"
+       << "CalphaIntercept " << formatScalar(f.calpha.intercept, 6) << ";   // Calpha at alpha = 0 (-)\n\n"
+       << "// ************************************************************************* //\n";
+    return os.str();
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+    return runApplication(argc, argv, "channelCalibration",
+        "Fit this solver's a/v* law and Ce (Eqs. 23-29) from the steady periodic runs in runs/ of the case; "
+        "writes calibration.dat and calibration.",
+        nullptr,
+        [](const ArgList& args) {
+            const fs::path caseDir = args.caseDir();
+            const fs::path runsDir = caseDir / "runs";
+            if (!fs::is_directory(runsDir)) throw FatalError("no runs directory " + runsDir.string() + " (run ./Allrun)");
+            std::vector<fs::path> dirs;
+            for (const auto& e : fs::directory_iterator(runsDir))
+                if (e.is_directory()) dirs.push_back(e.path());
+            std::sort(dirs.begin(), dirs.end());
+            std::vector<CalibrationRun> runs;
+            for (const auto& d : dirs)
+            {
+                const fs::path s = latestSummary(d);
+                if (s.empty())
+                {
+                    std::cout << "    " << d.filename().string() << ": no postProcessing/openChannel summary: left out\n";
+                    continue;
+                }
+                runs.push_back(readRun(d, s));
+            }
+            const CalibrationFitResult f = fitCalibration(runs);
+
+            std::ostringstream table;
+            table << "# channelCalibration: this solver's Table 1 (Crough ... Ce as the paper's columns; Ce consistent\n"
+                  << "# with the fitted law, CeMeasured from the measured a, b), one steady periodic run a row\n"
+                  << "# Crough      q           H           Da          vstar       n           ks          a"
+                     "           b           Ce          alpha       aOverVstar  Calpha      CeMeasured  time        run\n";
+            for (std::size_t i = 0; i < runs.size(); ++i)
+            {
+                const CalibrationRun& r = runs[i];
+                for (double v : {r.Crough, r.q, r.H, r.Da, r.vstar, r.n, r.ks, r.a, r.b, f.Ce[i], r.alpha,
+                                 r.aOverVstar(), r.Calpha(), r.CeMeasured, r.time})
+                    table << std::left << std::setw(12) << formatScalar(v, 5) << ' ';
+                table << r.name << "\n";
+            }
+            std::cout << table.str() << "\n"
+                      << "Fit over " << runs.size() << " runs:\n"
+                      << "    Calpha = " << formatScalar(f.calpha.slope, 4) << " alpha + " << formatScalar(f.calpha.intercept, 4)
+                      << " (Eq. 29; RMS residual " << formatScalar(100 * f.CalphaRms, 3) << " %)\n"
+                      << "    Ce     = " << formatScalar(f.CeMedian, 4) << " (median; " << formatScalar(f.CeMin, 3)
+                      << " to " << formatScalar(f.CeMax, 3) << ")\n";
+            if (args.dryRun())
+            {
+                std::cout << "-dry-run: nothing written" << std::endl;
+                return 0;
+            }
+            io::writeFileAtomic(caseDir / "calibration.dat", table.str());
+            io::writeFileAtomic(caseDir / "calibration", calibrationText(f, runs.size(), fs::absolute(caseDir).filename().string()));
+            std::cout << "Wrote calibration.dat and calibration" << std::endl;
+            return 0;
+        });
+}
