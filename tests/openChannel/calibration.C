@@ -33,7 +33,8 @@ TEST(openChannelCalibration, badFileNamesLine)
     const auto dir = std::filesystem::temp_directory_path() / ("ocCalib" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const auto file = dir / "calibration";
-    std::ofstream(file) << "Ce 1.5;\nCalphaSlope -3;\nCalphaIntercept 2;\n";
+    // A fitted slope may be negative; a negative Calpha at alpha = 0 may not.
+    std::ofstream(file) << "Ce 1.5;\nCalphaSlope -3;\nCalphaIntercept -2;\n";
     try
     {
         readCalibration(file);
@@ -41,8 +42,8 @@ TEST(openChannelCalibration, badFileNamesLine)
     }
     catch (const sphFoam::FatalIOError& e)
     {
-        EXPECT_EQ(e.line(), 2);
-        EXPECT_EQ(e.keyword(), "CalphaSlope");
+        EXPECT_EQ(e.line(), 3);
+        EXPECT_EQ(e.keyword(), "CalphaIntercept");
     }
     std::ofstream(file) << "Ce 1.5;\nCalphaSlope 600;\nCalphaIntercept 2;\n";
     const Calibration c = calibrationByName("sphFoam", file);
