@@ -30,14 +30,18 @@ double designConsistentCe(const CalibrationRun& r, const CalphaLaw& law)
 
 CalibrationFitResult fitCalibration(const std::vector<CalibrationRun>& runs, double)
 {
-    if (runs.size() < 2) throw FatalError("calibration: at least 2 steady runs are needed, got " + std::to_string(runs.size()));
+    std::size_t nLaw = 0, nCe = 0;
+    for (const auto& r : runs) { nLaw += r.forLaw; nCe += r.forCe; }
+    if (nLaw < 2) throw FatalError("calibration: at least 2 steady runs for the a/v* law are needed, got " + std::to_string(nLaw));
+    if (nCe < 1) throw FatalError("calibration: no steady run for Ce");
     CalibrationFitResult f;
 
     // Eq. 29 by least squares: Calpha_i = slope alpha_i + intercept.
-    const double m = double(runs.size());
+    const double m = double(nLaw);
     double sa = 0, sc = 0, saa = 0, sac = 0;
     for (const auto& r : runs)
     {
+        if (!r.forLaw) continue;
         sa += r.alpha;
         sc += r.Calpha();
         saa += r.alpha * r.alpha;
@@ -57,6 +61,7 @@ CalibrationFitResult fitCalibration(const std::vector<CalibrationRun>& runs, dou
     double res2 = 0;
     for (const auto& r : runs)
     {
+        if (!r.forLaw) continue;
         const double e = (Calpha(f.calpha, r.alpha) - r.Calpha()) / r.Calpha();
         res2 += e * e;
     }
@@ -66,9 +71,9 @@ CalibrationFitResult fitCalibration(const std::vector<CalibrationRun>& runs, dou
     for (const auto& r : runs)
     {
         f.Ce.push_back(designConsistentCe(r, f.calpha));
-        if (f.Ce.back() > 0) ok.push_back(f.Ce.back());
+        if (r.forCe && f.Ce.back() > 0) ok.push_back(f.Ce.back());
     }
-    if (ok.empty()) throw FatalError("calibration: Eq. 23 has no root for any run (no Ce)");
+    if (ok.empty()) throw FatalError("calibration: Eq. 23 has no root for any Ce run");
     std::sort(ok.begin(), ok.end());
     const std::size_t k = ok.size() / 2;
     f.CeMedian = ok.size() % 2 ? ok[k] : 0.5 * (ok[k - 1] + ok[k]);

@@ -2,12 +2,13 @@
 // of steady periodic channels (the calibration tutorial):
 //   a/v* law  Eq. 28 read backwards, Calpha_i = v*_i / (a_i Da_i) for each run,
 //             and Eq. 29's linear Calpha = slope alpha + intercept by least squares
-//             over the runs (only the intercept when all runs share one alpha);
+//             over the runs marked forLaw (only the intercept when they share one alpha);
 //   Ce        for each run, the d_e/dx that makes the design procedure reproduce
 //             the run: Eq. 23 with the run's C_rough, H, V and ks (Strickler, from
 //             its measured n), and the design's a = v*/(Calpha Da) from the fitted
 //             law and b from Eq. 22 (so channelDesign with this Ce gives back the
-//             run's C_rough for the run's n); the median over the runs.
+//             run's C_rough for the run's n); the median over the runs marked forCe.
+// (Role `law`: a sweep over alpha; `Ce`: over C_rough at the design's alpha and Da.)
 #pragma once
 
 #include "Calpha.H"
@@ -27,6 +28,7 @@ struct CalibrationRun
     double S0 = 0, H = 0, V = 0, q = 0, vstar = 0, n = 0, ks = 0, a = 0, b = 0;   //!< measured
     double CeMeasured = 0;                  //!< Eq. 23 with the measured a, b (0: no root)
     double time = 0;                        //!< analysed time (s)
+    bool forLaw = true, forCe = true;       //!< which fits use the run (its calibrationRole)
 
     double aOverVstar() const { return a / vstar; }
     double Calpha() const { return vstar / (a * Da); }   //!< Eq. 28 read backwards

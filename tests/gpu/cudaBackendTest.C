@@ -101,9 +101,9 @@ Differences compare(const Scene& c, int steps, const std::string& integrator = "
     return d;
 }
 
-void expectAgreement(const Differences& d)
+void expectAgreement(const Differences& d, double xBound = 1e-6)
 {
-    EXPECT_LT(d.x, 1e-6) << "positions (units of dx)";
+    EXPECT_LT(d.x, xBound) << "positions (units of dx)";
     EXPECT_LT(d.U, 1e-4) << "velocity (relative to the largest speed)";
     EXPECT_LT(d.rho, 1e-5) << "density (relative to rho0)";
     EXPECT_LT(d.p, 1e-5) << "pressure (relative to rho0 cs^2)";
@@ -131,10 +131,13 @@ TEST_F(CudaVsCpu, hydrostaticTankWithRelaxation) { expectAgreement(compare(hydro
 
 TEST_F(CudaVsCpu, periodicChannelWithFriction)
 {
-    // 200 steps at ~1 m/s: particles cross the periodic seam.
+    // 200 steps at ~1 m/s: particles cross the periodic seam. Positions drift
+    // apart by ~|dU| t: measured on an H100, |dU|/Uref 4e-6 over t = 200 dt
+    // (~0.02 s) gave 1.5e-6 dx, so the bound is 1e-5 dx here; friction left off
+    // one first-layer particle for the run would move it ~1e-2 dx.
     const Scene c = periodicChannel2D();
     const Differences d = compare(c, 200);
-    expectAgreement(d);
+    expectAgreement(d, 1e-5);
 }
 
 //- Every compiled instantiation at least once, on a jittered random state.

@@ -1,7 +1,8 @@
 // channelCalibration: this solver's own calibration of the open-channel design
 // (its Table 1) from a sweep of steady periodic channels, the calibration
 // tutorial's runs/<run>/: each run's latest postProcessing/openChannel/<time>/
-// summary.dat and its system/channelDesign (S0). Fits the a/v* law (Eqs. 28-29)
+// summary.dat, its system/channelDesign (S0) and system/runParameters (its
+// calibrationRole: law, Ce or both, the default). Fits the a/v* law (Eqs. 28-29)
 // and Ce (Eqs. 23-24, consistent with the fitted law; CalibrationFit.H), prints
 // the table and writes, in the case directory:
 //   calibration.dat   one row per run: Crough q H Da vstar n ks a b Ce (Table 1's
@@ -67,6 +68,14 @@ CalibrationRun readRun(const fs::path& dir, const fs::path& summary)
     r.a = s.get<double>("a");
     r.b = s.get<double>("b");
     r.CeMeasured = s.get<double>("Ce");
+    const fs::path params = dir / "system" / "runParameters";
+    if (fs::exists(params))
+    {
+        const Dictionary p = Dictionary::read(params);
+        const std::string role = p.getWordOrDefault("calibrationRole", {"both", "law", "Ce"}, "both");
+        r.forLaw = role != "Ce";
+        r.forCe = role != "law";
+    }
     if (!(r.a > 0) || !(r.vstar > 0) || !(r.Da > 0))
         s.fatal("a", "the run has no log-law fit (a = " + formatScalar(r.a) + "): not a developed channel flow");
     return r;
@@ -122,14 +131,14 @@ int main(int argc, char** argv)
             table << "# channelCalibration: this solver's Table 1 (Crough ... Ce as the paper's columns; Ce consistent\n"
                   << "# with the fitted law, CeMeasured from the measured a, b), one steady periodic run a row\n"
                   << "# Crough      q           H           Da          vstar       n           ks          a"
-                     "           b           Ce          alpha       aOverVstar  Calpha      CeMeasured  time        run\n";
+                     "           b           Ce          alpha       aOverVstar  Calpha      CeMeasured  time        role run\n";
             for (std::size_t i = 0; i < runs.size(); ++i)
             {
                 const CalibrationRun& r = runs[i];
                 for (double v : {r.Crough, r.q, r.H, r.Da, r.vstar, r.n, r.ks, r.a, r.b, f.Ce[i], r.alpha,
                                  r.aOverVstar(), r.Calpha(), r.CeMeasured, r.time})
                     table << std::left << std::setw(12) << formatScalar(v, 5) << ' ';
-                table << r.name << "\n";
+                table << (r.forLaw && r.forCe ? "both" : (r.forLaw ? "law " : "Ce  ")) << ' ' << r.name << "\n";
             }
             std::cout << table.str() << "\n"
                       << "Fit over " << runs.size() << " runs:\n"
