@@ -1,12 +1,15 @@
 // The cell-linked neighbour search against brute force (minimum image).
 #include "CellList.H"
 #include "NeighbourCases.H"
+#include "TrimmedRows.H"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iostream>
+#include <iterator>
 #include <random>
 #include <sstream>
 #include <string>
@@ -246,5 +249,76 @@ TEST(NeighbourSearch, rowOffsetsRebuildThePairVector)
         // double round-off of positions up to 2 km: 1e-9 m is ~1e7 ulps at 1 m
         // and far below any shift (>= one cell, 0.1 m) a wrong offset would give.
         EXPECT_LT(worst, 1e-9) << "grid of dimension " << c.dim << " up to x = " << c.hi.x;
+    }
+}
+
+// forEachTrimmedRow over cells of R/2 (reach 2) and R/3 (reach 3) finds
+// exactly the brute-force neighbours within R (minimum image on periodic axes),
+// each once, on periodic and walled grids in 2-D and 3-D, with particles outside
+// the box in clamped cells; and it visits fewer candidates than the full rows.
+TEST(NeighbourSearch, trimmedRowsAreExactAndFewer)
+{
+    struct Case { dvec lo, hi; int dim; std::array<bool, 3> periodic; int reach; };
+    const Case cases[] = {
+        {dvec(0, 0, 0), dvec(1, 1, 1), 3, {true, true, true}, 2},
+        {dvec(-0.3, 0.1, 0), dvec(0.9, 0.8, 0.7), 3, {false, true, false}, 2},
+        {dvec(0, 0, 0), dvec(1.2, 1, 0.9), 3, {true, false, true}, 3},
+        {dvec(0, 0, -0.1), dvec(2, 0, 1.2), 2, {true, false, false}, 2},
+        {dvec(0, 0, 0), dvec(1, 0, 1), 2, {false, false, false}, 3},
+    };
+    const double R = 0.1;
+    std::mt19937 gen(3);
+    for (const Case& c : cases)
+    {
+        const CellGrid g(c.lo, c.hi, R / c.reach, c.dim, c.periodic);
+        const CellGrid gFull(c.lo, c.hi, R, c.dim, c.periodic);
+        std::uniform_real_distribution<double> u(-0.05, 1.05);
+        std::vector<dvec> x;
+        for (int i = 0; i < 2500; ++i)
+        {
+            dvec p(c.lo.x + u(gen) * (c.hi.x - c.lo.x), c.dim == 3 ? c.lo.y + u(gen) * (c.hi.y - c.lo.y) : 0.0,
+                   c.lo.z + u(gen) * (c.hi.z - c.lo.z));
+            g.wrap(p);
+            x.push_back(p);
+        }
+        CellList cl, full;
+        cl.build(x, g);
+        full.build(x, gFull);
+        std::size_t trimmed = 0, untrimmed = 0, missed = 0, extra = 0, twice = 0;
+        for (std::size_t i = 0; i < x.size(); i += 5)
+        {
+            std::vector<int> brute;
+            for (std::size_t j = 0; j < x.size(); ++j)
+                if (j != i && magSqr(g.minimumImage(x[i] - x[j])) < R * R) brute.push_back(int(j));
+            int ci[3];
+            g.cellCoords(x[i], ci);
+            double l[3];
+            for (int a = 0; a < 3; ++a)
+                l[a] = (a == 0 ? x[i].x : (a == 1 ? x[i].y : x[i].z)) - (g.lo_[a] + ci[a] * g.cs_[a]);
+            std::vector<int> found;
+            forEachTrimmedRow(g, cl.cellStart().data(), ci, l, R, c.reach, [&](const NeighbourRow& row) {
+                for (int m = row.begin; m < row.end; ++m)
+                {
+                    ++trimmed;
+                    const int j = cl.sorted()[m];
+                    if (j != int(i) && magSqr(x[i] - (x[j] + row.shift)) < R * R) found.push_back(j);
+                }
+            });
+            full.forEachNeighbourRange(x[i], [&](int b, int e, const dvec&) { untrimmed += std::size_t(e - b); });
+            std::sort(found.begin(), found.end());
+            for (std::size_t k = 1; k < found.size(); ++k) twice += found[k] == found[k - 1];
+            std::vector<int> diff;
+            std::set_difference(brute.begin(), brute.end(), found.begin(), found.end(), std::back_inserter(diff));
+            missed += diff.size();
+            diff.clear();
+            std::set_difference(found.begin(), found.end(), brute.begin(), brute.end(), std::back_inserter(diff));
+            extra += diff.size();
+        }
+        EXPECT_EQ(missed, 0u) << "dimension " << c.dim << ", reach " << c.reach;
+        EXPECT_EQ(extra, 0u) << "dimension " << c.dim << ", reach " << c.reach;
+        EXPECT_EQ(twice, 0u) << "dimension " << c.dim << ", reach " << c.reach;
+        EXPECT_LT(trimmed, untrimmed) << "dimension " << c.dim << ", reach " << c.reach;
+        std::cout << "    dimension " << c.dim << ", reach " << c.reach << ": candidates trimmed/full "
+                  << double(trimmed) / double(untrimmed) << std::endl;
     }
 }

@@ -18,7 +18,9 @@
 //   cellStarts    begin of each cell in the sorted order
 //   gatherPoints  pos and points in cell order (k = sorted position)
 //   evaluate      one thread per sorted position k: the rows of cells around it
-//                 (forEachNeighbourRow, x-rows merged) read pos/points
+//                 (forEachTrimmedRow over cells of R/2: x-rows merged and cut
+//                 to the support sphere, 2.6 x fewer candidates in 3-D than
+//                 3 x 3 x 3 cells of R) read pos/points
 //                 contiguously; the pair vector is rebuilt in float from the
 //                 cell-relative positions and small integer cell offsets;
 //                 FluidPair::operator() (gather: no atomics), then gravity,
@@ -39,6 +41,7 @@
 #include "solver/SceneParameters.H"
 
 #include "CellList.H"
+#include "TrimmedRows.H"
 #include "error/error.H"
 #include "ParticleSet.H"
 
@@ -181,6 +184,9 @@ struct EvaluateArgs
     rvec g;
     real ljRange2;
     const LennardJonesMonaghan1994* lj;
+    int reach;                   //!< cells the search radius spans (cells of R / reach)
+    double fluidRadius;          //!< trimming radius of the fluid rows (the support, + 1e-6)
+    double boundaryRadius;       //!< of the boundary rows (Lennard-Jones and friction ranges)
     const int* cellStart;        //!< fluid cells (this evaluation)
     const int* sorted;           //!< fluid indices in cell order
     const dvec* x;               //!< by particle index
@@ -229,11 +235,12 @@ __global__ void __launch_bounds__(blockSize) evaluateKernel(const EvaluateArgs<P
         int c[3];
         a.grid.cellCoords(a.x[i], c);
         const real4 pa = a.pos[k];
+        const double lA[3] = {double(pa.x), double(pa.y), double(pa.z)};
         const FluidPoint A = a.points[k].unpack();
         const real support2 = a.pair.kernel.support2();
 
         FluidRates rates;
-        forEachNeighbourRow(a.grid, a.cellStart, c, [&](const NeighbourRow& row) {
+        forEachTrimmedRow(a.grid, a.cellStart, c, lA, a.fluidRadius, a.reach, [&](const NeighbourRow& row) {
             const RowOffset o = rowOffset(a.grid, row, c[0]);
             for (int m = row.begin; m < row.end; ++m)
             {
@@ -248,7 +255,7 @@ __global__ void __launch_bounds__(blockSize) evaluateKernel(const EvaluateArgs<P
         rvec acc = rates.acc + a.g;
         unsigned touched = 0;   // friction patches this particle interacts with
         if (a.nBoundary > 0)
-            forEachNeighbourRow(a.grid, a.boundaryCellStart, c, [&](const NeighbourRow& row) {
+            forEachTrimmedRow(a.grid, a.boundaryCellStart, c, lA, a.boundaryRadius, a.reach, [&](const NeighbourRow& row) {
                 const RowOffset o = rowOffset(a.grid, row, c[0]);
                 for (int j = row.begin; j < row.end; ++j)
                 {
@@ -373,7 +380,16 @@ public:
         static_assert(std::is_trivially_copyable_v<Pair> && std::is_trivially_copyable_v<Friction>
                           && std::is_trivially_copyable_v<CellGrid> && std::is_trivially_copyable_v<TaitEquationOfState>,
                       "kernel arguments must be plain data");
-        grid_ = CellGrid(scene.lower, scene.upper, scene.interactionRadius(), scene.dimension, scene.periodic);
+        // Cells of R/2 with rows trimmed to the sphere (TrimmedRows.H: 2.6 x fewer
+        // candidates in 3-D than cells of R) where every periodic axis keeps the
+        // 2 reach + 1 cells that rule out meeting a neighbour through two images.
+        const double R = scene.interactionRadius();
+        reach_ = 2;
+        for (int ax = 0; ax < 3; ++ax)
+            if (scene.periodic[ax] && std::floor((scene.upper[ax] - scene.lower[ax]) / (R / reach_) * (1 - 1e-12)) < 2 * reach_ + 1)
+                reach_ = 1;
+        grid_ = CellGrid(scene.lower, scene.upper, R / reach_, scene.dimension, scene.periodic);
+        fluidRadius_ = std::sqrt(double(pair_.kernel.support2())) * (1 + 1e-6);
         nCells_ = grid_.nCells();
         keyBits_ = cudaPrimitives::keyBits(nCells_);
 
@@ -383,6 +399,10 @@ public:
             lj.emplace_back(p.d0, p.r0, p.p1, p.p2);
             ljRange2_ = std::max(ljRange2_, real(p.r0 * p.r0));
         }
+        double boundary2 = double(ljRange2_);
+        if constexpr (Friction::enabled)
+            for (int p = 0; p < Friction::maxPatches; ++p) boundary2 = std::max(boundary2, double(friction_.range2[p]));
+        boundaryRadius_ = std::sqrt(boundary2) * (1 + 1e-6);
         lj_.upload(lj);
 
         // Static boundary: into its cell order once (the visit then needs no indirection).
@@ -434,7 +454,7 @@ public:
         reorder();
         SPH_CUDA(cudaDeviceSynchronize());
         std::cout << "cuda back end: " << n_ << " fluid and " << nBoundary_ << " boundary particles, " << nCells_
-                  << " cells; " << bytesPerParticle() << " bytes of device arrays a fluid particle" << std::endl;
+                  << " cells of R/" << reach_ << "; " << bytesPerParticle() << " bytes of device arrays a fluid particle" << std::endl;
     }
 
     std::string name() const override
@@ -455,8 +475,8 @@ public:
         SPH_CUDA_LAUNCHED("gatherPointsKernel");
 
         SPH_CUDA(cudaMemsetAsync(limits_.data(), 0, sizeof(LimitAccumulator)));
-        const EvaluateArgs<Pair, Friction> a{n_, grid_, pair_, friction_, g_, ljRange2_, lj_.data(),
-                                             cellStart_.data(), sorted_.data(), x_.data(), pos_.data(),
+        const EvaluateArgs<Pair, Friction> a{n_, grid_, pair_, friction_, g_, ljRange2_, lj_.data(), reach_,
+                                             fluidRadius_, boundaryRadius_, cellStart_.data(), sorted_.data(), x_.data(), pos_.data(),
                                              points_.data(), nBoundary_, boundaryCellStart_.data(),
                                              boundaryPos_.data(), acc_.data(), drho_.data(), limits_.data()};
         evaluateKernel<Pair, Friction><<<blocks(n_), blockSize>>>(a);
@@ -583,6 +603,8 @@ private:
     rvec g_;
     CellGrid grid_;
     int nCells_ = 0, keyBits_ = 1;
+    int reach_ = 1;
+    double fluidRadius_ = 0, boundaryRadius_ = 0;
     real ljRange2_ = 0;
     int n_ = 0, nBoundary_ = 0;
     std::string name_;
