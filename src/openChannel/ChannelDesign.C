@@ -113,13 +113,22 @@ void discretisation(const DesignInputs& in, ChannelDesign& d)
         {
             d.Da = DaOnCriterion(d.Calpha);
             d.dx = dxFromDa(d.Da, d.H);
+            // Whole particle layers over the depth: blockParticles fills the depth
+            // H with layers of dx, so a fraction of a layer would change the
+            // simulated depth by up to dx (7 % at 10 layers). dx = H / round(H/dx)
+            // moves Da by at most half a layer's share, Calpha Da with it.
+            d.layers = std::max(1, int(std::lround(d.H / d.dx)));
+            d.dx = d.H / d.layers;
+            d.Da = Da(d.dx, d.H);
             d.mode = std::string(in.alpha ? "alpha given" : "alpha = 0.01 (default)") +
-                     ": dx from the similarity criterion (Eq. 30)";
+                     ": dx from the similarity criterion (Eq. 30), rounded to H/" + std::to_string(d.layers) +
+                     " (whole layers over the depth)";
         }
     }
     d.dxc = dxcOverDx * d.dx;
     d.similarity = similarityRatio(d.Calpha, d.Da);
-    d.onCriterion = std::abs(d.similarity - 1) < 1e-9;
+    // On the criterion up to the rounding to whole layers (at most half a layer).
+    d.onCriterion = std::abs(d.similarity - 1) < (d.layers > 0 ? 0.5 / d.layers : 0.0) + 1e-9;
 }
 } // namespace
 

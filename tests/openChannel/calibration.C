@@ -1,5 +1,5 @@
-// The shipped calibration file holds the paper's values until the calibration
-// tutorial regenerates it; both named calibrations read.
+// The shipped calibration file is this solver's own (the calibration tutorial
+// regenerates it); both named calibrations read.
 #include "Calibration.H"
 
 #include "error/error.H"
@@ -13,16 +13,22 @@
 
 using namespace sphFoam::openChannel;
 
-TEST(openChannelCalibration, shippedFileIsThePapers)
+// The shipped file is this solver's own calibration (channelCalibration's
+// output from the calibration tutorial's sweep at Da = 0.1): readable, stated
+// as such, and consistent with that sweep: on the criterion at the sweep's
+// alpha = 0.0025 it gives back Da = kappa / Calpha near 0.1.
+TEST(openChannelCalibration, shippedFileIsThisSolversOwn)
 {
     const Calibration c = readCalibration(std::string(SPHFOAM_SOURCE_DIR) + "/etc/openChannel/calibration");
-    const Calibration p = paperCalibration();
     EXPECT_EQ(c.name, "sphFoam");
-    EXPECT_DOUBLE_EQ(c.Ce, p.Ce);
-    EXPECT_DOUBLE_EQ(c.calpha.slope, p.calpha.slope);
-    EXPECT_DOUBLE_EQ(c.calpha.intercept, p.calpha.intercept);
-    EXPECT_NE(c.source.find("paper"), std::string::npos);
+    EXPECT_NE(c.source.find("channelCalibration"), std::string::npos) << c.source;
+    EXPECT_GT(c.Ce, 0.1);
+    EXPECT_LT(c.Ce, 2.0);
+    const double Da = DaOnCriterion(Calpha(c.calpha, 0.0025));
+    EXPECT_NEAR(Da, 0.1, 0.01);
+    const Calibration p = paperCalibration();
     EXPECT_DOUBLE_EQ(p.Ce, 1.74);
+    EXPECT_DOUBLE_EQ(p.calpha.slope, 550);
     EXPECT_TRUE(std::filesystem::exists(defaultCalibrationFile()));
     EXPECT_EQ(calibrationByName("paper").name, "paper");
     EXPECT_THROW(calibrationByName("mine"), sphFoam::FatalError);

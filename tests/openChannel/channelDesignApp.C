@@ -100,7 +100,8 @@ TEST(openChannelApp, warningsArePrinted)
 TEST(openChannelApp, refusesNegativeAlphaFromDx)
 {
     TempCase c("bad");
-    c.dict("q 10;\nS0 0.01;\nn 0.02;\ndx 0.3;\n");
+    // The paper's law (Calpha rises with alpha): a coarse dx needs alpha < 0.
+    c.dict("q 10;\nS0 0.01;\nn 0.02;\ndx 0.3;\ncalibration paper;\n");
     std::string log;
     EXPECT_EQ(c.run("", log), 1) << log;
     EXPECT_NE(log.find("channelDesignDict:11: keyword 'dx'"), std::string::npos) << log;

@@ -70,9 +70,17 @@ OpenChannelResult analyseOpenChannel(const ParticleSet& fluid, const OpenChannel
     // particles sit in layers dx apart, so edges through the layers (at
     // multiples of dx when the first layer is r0 = dx above the bed) would split
     // each layer between two bins.
-    double zLow = 1e300;
-    for (const auto& x : fluid.x) zLow = std::min(zLow, x.z);
-    const double zEdge = std::max(0.0, zLow - 0.5 * in.dx);
+    // The first layer's height: the median of the lowest N dx / H particles (one
+    // layer's worth), robust to a few particles pushed below it.
+    std::vector<double> zs;
+    zs.reserve(fluid.size());
+    for (const auto& x : fluid.x) zs.push_back(x.z);
+    const std::size_t perLayer = std::clamp<std::size_t>(
+        std::size_t(std::lround(double(zs.size()) * in.dx / std::max(r.H, in.dx))), 1, std::max<std::size_t>(zs.size(), 1));
+    std::nth_element(zs.begin(), zs.begin() + std::ptrdiff_t(perLayer - 1), zs.end());
+    std::sort(zs.begin(), zs.begin() + std::ptrdiff_t(perLayer));
+    const double zFirst = zs.empty() ? 0.0 : zs[(perLayer - 1) / 2];
+    const double zEdge = std::max(0.0, zFirst - 0.5 * in.dx);
     const int layers = std::max(1, int(std::ceil(r.H / in.dx)) + 1);
     std::vector<double> vol(layers, 0), mom(layers, 0), zsum(layers, 0);
     for (std::size_t i = 0; i < fluid.size(); ++i)
@@ -95,8 +103,13 @@ OpenChannelResult analyseOpenChannel(const ParticleSet& fluid, const OpenChannel
         r.profile[k].nut = std::abs(dudz) > 1e-12 ? g * in.S0 * (r.H - r.profile[k].z) / dudz : 0;
     }
 
+    // The fit and the log-law deviation leave out the first layer (the friction
+    // layer, within r0 of the bed, where Eq. 9 acts: not log-law flow) whatever Da:
+    // from max(fitFrom H, first layer + dx/2) to fitTo H.
+    const double zFitFrom = std::max(in.fitFrom * r.H, zFirst + 0.5 * in.dx);
+    r.zFitFrom = zFitFrom;
     double c = 0;
-    fitLogLaw(r.profile, in.fitFrom * r.H, in.fitTo * r.H, r.a, c);
+    fitLogLaw(r.profile, zFitFrom, in.fitTo * r.H, r.a, c);
     r.b = r.ks > 0 ? c + r.a * std::log(r.ks) : 0;
     r.aOverVstar = r.vstar > 0 ? r.a / r.vstar : 0;
     // Measured: Eq. 28 read backwards, a/v* = 1/(Calpha Da).
@@ -110,7 +123,7 @@ OpenChannelResult analyseOpenChannel(const ParticleSet& fluid, const OpenChannel
         p.uFit = p.z > 0 ? r.a * std::log(p.z) + c : 0;
         p.uLogLaw = (p.z > 0 && r.ks > 0) ? r.vstar * (std::log(p.z / r.ks) / openChannel::kappa + 8.5) : 0;   // Eq. 12
         p.nutParabola = r.a > 0 ? g * in.S0 / r.a * (r.H - p.z) * p.z : 0;                                  // Eq. 21
-        if (p.z >= in.fitFrom * r.H && p.z <= in.fitTo * r.H && r.V > 0)
+        if (p.z >= zFitFrom && p.z <= in.fitTo * r.H && r.V > 0)
         {
             dev2 += (p.u - p.uLogLaw) * (p.u - p.uLogLaw) / (r.V * r.V);
             ++nDev;
@@ -194,6 +207,12 @@ std::string openChannelSummaryText(const OpenChannelResult& r, const std::string
     put("Crough", r.Crough, "the bed's C_rough (Eq. 9)");
     put("Fr", r.Fr, "Froude number V / sqrt(g H)");
     put("logLawRms", r.logLawRmsDeviation, "RMS of (u - u_logLaw)/V over the fit range (Eq. 12)");
+    if (r.snapshots > 1)
+    {
+        put("averagedFrom", r.averagedFrom, "postProcess -average: first time of the time average (s)");
+        put("snapshots", r.snapshots, "time folders averaged");
+    }
+    put("zFitFrom", r.zFitFrom, "lower end of the fit range (m): 0.1 H or above the friction layer");
     return os.str();
 }
 } // namespace sphFoam

@@ -52,6 +52,9 @@ struct OpenChannelResult
     double Calpha = 0;            //!< measured: vstar/(a Da) (Eq. 28); CalphaDa = vstar/a
     double CalphaDaDesign = 0;    //!< the calibration's Eq. 29 times Da
     double alpha = 0, Crough = 0; //!< the run's inputs, echoed for calibration tables
+    double zFitFrom = 0;          //!< lower end of the fit range (above the friction layer)
+    double averagedFrom = 0;      //!< postProcess -average: first time of the average
+    int snapshots = 1;            //!< number of time folders analysed together
     double logLawRmsDeviation = 0;//!< RMS of (u - u_logLaw)/V over the fit range
     std::vector<ProfilePoint> profile;
     std::vector<ChannelSection> sections;

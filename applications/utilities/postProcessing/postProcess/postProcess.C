@@ -1,5 +1,5 @@
 // postProcess: post-processing of a case's time folders, OpenFOAM-style.
-//   postProcess -func openChannel [-time RANGES | -latestTime]
+//   postProcess -func openChannel [-time RANGES | -latestTime] [-average]
 // openChannel: depth, discharge, velocity and nu_t profiles, log-law fit and the
 // measured Manning n, ks, Ce of a channel; writes
 // postProcessing/openChannel/<time>/{summary.dat, profile.dat, sections.dat}.
@@ -70,6 +70,8 @@ int main(int argc, char** argv)
         "Post-process time folders: -func openChannel (depth, discharge, profiles, log-law fit, Manning n).",
         [](ArgList& args) {
             args.addOption("func", "name", "function to run: openChannel");
+            args.addBoolOption("average", "analyse the selected times together (a time average: each snapshot's "
+                                          "particles weighted 1/K), written under the last time");
             args.addTimeOptions();
         },
         [](const ArgList& args) {
@@ -91,15 +93,39 @@ int main(int argc, char** argv)
                       << std::setw(10) << "Time" << std::setw(10) << "H" << std::setw(10) << "q" << std::setw(10)
                       << "V" << std::setw(10) << "n" << std::setw(10) << "a/v*" << std::setw(10) << "Ce"
                       << std::setw(12) << "logLawRms" << std::endl;
+            const auto report = [&](const std::string& name, const OpenChannelResult& r) {
+                std::cout << std::setw(10) << name << std::setprecision(4) << std::setw(10) << r.H << std::setw(10)
+                          << r.q << std::setw(10) << r.V << std::setw(10) << r.n << std::setw(10) << r.aOverVstar
+                          << std::setw(10) << r.Ce << std::setw(12) << r.logLawRmsDeviation << std::endl;
+            };
+            if (args.found("average"))
+            {
+                // Volume-weighted means are linear in the particles: the snapshots
+                // together, each particle's mass (so its volume) divided by K, give
+                // the time averages of H, q, u(z) and the sections; the fit is then
+                // made on the time-averaged profile.
+                if (args.dryRun()) { std::cout << "average of " << times.size() << " times (dry run)\n"; return 0; }
+                ParticleSet all("fluid");
+                const real w = real(1) / real(times.size());
+                for (const auto& t : times)
+                {
+                    ParticleSet f = readParticles(caseDir, t.name, "fluid");
+                    for (std::size_t i = 0; i < f.size(); ++i)
+                        all.push_back(f.x[i], f.U[i], f.rho[i], f.p[i], f.mass[i] * w, f.patch[i], f.id[i]);
+                }
+                OpenChannelResult r = analyseOpenChannel(all, in);
+                r.averagedFrom = times.front().value;
+                r.snapshots = int(times.size());
+                writeOpenChannel(caseDir, times.back().name, r);
+                report(times.front().name + "-" + times.back().name, r);
+                return 0;
+            }
             for (const auto& t : times)
             {
                 if (args.dryRun()) { std::cout << std::setw(10) << t.name << "  (dry run)\n"; continue; }
                 const ParticleSet fluid = readParticles(caseDir, t.name, "fluid");
-                const OpenChannelResult r = analyseOpenChannel(fluid, in);
-                writeOpenChannel(caseDir, t.name, r);
-                std::cout << std::setw(10) << t.name << std::setprecision(4) << std::setw(10) << r.H << std::setw(10)
-                          << r.q << std::setw(10) << r.V << std::setw(10) << r.n << std::setw(10) << r.aOverVstar
-                          << std::setw(10) << r.Ce << std::setw(12) << r.logLawRmsDeviation << std::endl;
+                report(t.name, analyseOpenChannel(fluid, in));
+                writeOpenChannel(caseDir, t.name, analyseOpenChannel(fluid, in));
             }
             return 0;
         });
