@@ -42,8 +42,8 @@ set(SPHFOAM_HOT_FLAGS -O3 -fno-math-errno -fno-trapping-math)
 # of the last decade, the CI machine and the GPU hosts included).
 set(SPHFOAM_CPU_ARCH "x86-64-v3" CACHE STRING "-march for the CPU back end")
 
-set(SPHFOAM_BIN_DIR ${CMAKE_SOURCE_DIR}/platforms/bin)
-set(SPHFOAM_LIB_DIR ${CMAKE_SOURCE_DIR}/platforms/lib)
+set(SPHFOAM_BIN_DIR ${CMAKE_SOURCE_DIR}/platforms/bin CACHE PATH "Where the applications go (Alltest --sanitize: its own)")
+set(SPHFOAM_LIB_DIR ${CMAKE_SOURCE_DIR}/platforms/lib CACHE PATH "Where shared libraries go")
 
 add_subdirectory(src)
 add_subdirectory(applications)

@@ -186,7 +186,9 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory)
     std::signal(SIGTERM, onStopSignal);
     while (time.running())
     {
-        if (summary.steps > 0 && summary.steps % scene.reorderInterval == 0) backend->reorder();
+        // By the global step index (restored on restart), so that a restarted run
+        // reorders at the same steps as one that went through.
+        if (time.timeIndex() > 0 && time.timeIndex() % scene.reorderInterval == 0) backend->reorder();
         const StepLimits limits = integrator->advance(*backend, chooseDt);
         if (time.value() < scene.relaxDuration) backend->scaleVelocity(std::exp(-time.deltaT() / scene.relaxTimeScale));
         ++time;

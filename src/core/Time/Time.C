@@ -32,8 +32,21 @@ Time::Time(const std::filesystem::path& caseDir)
     startTimeName_ = timeName(value_);
     for (const auto& t : times)
         if (std::abs(t.value - value_) <= 1e-12 * std::max(1.0, std::abs(value_))) startTimeName_ = t.name;
-    startTime_ = value_;
     deltaT0_ = deltaT_;
+    // A restart takes the exact time value, step index and time steps that the
+    // run wrote in <time>/uniform/time (the folder name is rounded to
+    // timePrecision): a run continued from T then follows, bit for bit, the
+    // run that went through T.
+    const std::filesystem::path uniform = caseDir_ / startTimeName_ / "uniform" / "time";
+    if (std::filesystem::is_regular_file(uniform, ec))
+    {
+        const Dictionary u = Dictionary::read(uniform);
+        value_ = u.get<double>("value");
+        index_ = u.get<long>("index");
+        if (adjustTimeStep_) deltaT_ = u.get<double>("deltaT");
+        deltaT0_ = u.getOrDefault<double>("deltaT0", deltaT_);
+    }
+    startTime_ = value_;
     // Writes counted from zero, so that restarts keep the same write times.
     if (writeInterval_ > 0) writeCount_ = long(std::floor(value_ / writeInterval_ + 1e-9));
     lastWrittenName_ = startTimeName_;

@@ -1,0 +1,112 @@
+// Crash safety and restart, through the installed applications (CPU back end,
+// two OpenMP threads in every run so that the summation order is the same):
+//  - a run to 2T and a run to T continued to 2T write the same bytes at 2T
+//    (positions, velocities, densities, masses, ids, and the time record);
+//  - sphFoam killed with SIGKILL while it writes every step leaves only complete
+//    time folders (atomic writes), and the run restarts from the latest one.
+#include "CaseRunner.H"
+
+#include "timeFolders/TimeName.H"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+using namespace sphFoam;
+namespace fs = std::filesystem;
+
+namespace
+{
+std::string bytes(const fs::path& f)
+{
+    std::ifstream in(f, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+void smallDamBreak(const test::CaseRunner& c)
+{
+    c.setEntry("system/blockParticlesDict", "dx", "0.05");
+    c.setEntry("system/blockParticlesDict", "dxc", "0.02");
+    c.setEntry("constant/boundaryProperties", "    r0", "0.05");
+}
+
+struct Threads
+{
+    Threads() { setenv("OMP_NUM_THREADS", "2", 1); }
+    ~Threads() { unsetenv("OMP_NUM_THREADS"); }
+};
+} // namespace
+
+TEST(Restart, twoTEqualsTPlusRestartBitForBit)
+{
+    Threads threads;
+    test::CaseRunner a("damBreak/damBreak2D", "restartA"), b("damBreak/damBreak2D", "restartB");
+    for (const auto* c : {&a, &b})
+    {
+        smallDamBreak(*c);
+        c->setEntry("system/controlDict", "writeInterval", "0.1");
+        ASSERT_EQ(c->run("blockParticles"), 0) << c->logTail("blockParticles");
+    }
+    a.setEntry("system/controlDict", "endTime", "0.2");
+    ASSERT_EQ(a.run("sphFoam"), 0) << a.logTail("sphFoam");
+    b.setEntry("system/controlDict", "endTime", "0.1");
+    ASSERT_EQ(b.run("sphFoam"), 0) << b.logTail("sphFoam");
+    b.setEntry("system/controlDict", "endTime", "0.2");
+    ASSERT_EQ(b.run("sphFoam"), 0) << b.logTail("sphFoam");   // startFrom latestTime: from 0.1
+
+    const fs::path fa = a.dir() / "0.2", fb = b.dir() / "0.2";
+    ASSERT_TRUE(fs::exists(fa / "uniform" / "time"));
+    ASSERT_TRUE(fs::exists(fb / "uniform" / "time"));
+    int compared = 0;
+    for (const auto& e : fs::directory_iterator(fa / "lagrangian" / "fluid"))
+    {
+        const fs::path other = fb / "lagrangian" / "fluid" / e.path().filename();
+        ASSERT_TRUE(fs::exists(other)) << other;
+        EXPECT_TRUE(bytes(e.path()) == bytes(other)) << "fluid field " << e.path().filename() << " differs";
+        ++compared;
+    }
+    EXPECT_GE(compared, 5);
+    EXPECT_EQ(bytes(fa / "uniform" / "time"), bytes(fb / "uniform" / "time"));
+}
+
+TEST(Restart, sigkillDuringWritesLeavesCompleteTimesAndRestarts)
+{
+    Threads threads;
+    test::CaseRunner c("damBreak/damBreak2D", "sigkill");
+    smallDamBreak(c);
+    c.setEntry("system/controlDict", "endTime", "100");
+    c.setEntry("system/controlDict", "writeControl", "timeStep");
+    c.setEntry("system/controlDict", "writeInterval", "1");   // a time folder every step: mostly writing
+    ASSERT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
+    for (const char* delay : {"1.1", "0.7", "1.6"})
+    {
+        const std::string cmd = "timeout -s KILL " + std::string(delay) + " " + std::string(SPHFOAM_BIN_DIR) +
+                                "/sphFoam -case '" + c.dir().string() + "' > '" + (c.dir() / "log.killed").string() +
+                                "' 2>&1";
+        const int status = std::system(cmd.c_str());
+        ASSERT_TRUE(WIFEXITED(status) || WIFSIGNALED(status));
+        // Every listed time folder is complete; the partial one, if any, is a
+        // hidden .<time>.tmp-* folder that no reader lists.
+        const auto times = io::listTimeFolders(c.dir());
+        ASSERT_GE(times.size(), 2u) << "the run wrote something before the kill";
+        for (const auto& t : times)
+        {
+            EXPECT_TRUE(fs::exists(c.dir() / t.name / "uniform" / "time")) << t.name;
+            for (const char* f : {"positions", "U", "rho", "mass", "id"})
+                EXPECT_TRUE(fs::exists(c.dir() / t.name / "lagrangian" / "fluid" / f)) << t.name << "/" << f;
+        }
+        // The restart reads the latest complete time and runs a few more steps.
+        const std::string latest = times.back().name;
+        c.setEntry("system/controlDict", "endTime", std::to_string(times.back().value + 5e-4));
+        ASSERT_EQ(c.run("sphFoam"), 0) << c.logTail("sphFoam");
+        std::ifstream log(c.dir() / "log.sphFoam");
+        std::stringstream ss;
+        ss << log.rdbuf();
+        EXPECT_NE(ss.str().find("Reading particles from " + latest + "/lagrangian"), std::string::npos) << latest;
+        c.setEntry("system/controlDict", "endTime", "100");
+    }
+}
