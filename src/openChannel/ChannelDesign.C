@@ -92,9 +92,10 @@ void discretisation(const DesignInputs& in, ChannelDesign& d)
         {
             throw DesignError("dx",
                 "gives Da = dx/H = " + fmt(d.Da) + " (H = " + fmt(d.H) + " m), so the similarity criterion "
-                "Calpha Da = kappa (Eq. 30) needs Calpha = " + fmt(d.Calpha) + " < " + fmt(law.intercept) +
-                ", i.e. alpha = " + fmt(d.alpha) + " < 0 (Eq. 29): dx must be at most kappa H / " +
-                fmt(law.intercept) + " = " + fmt(kappa * d.H / law.intercept) + " m");
+                "Calpha Da = kappa (Eq. 30) needs Calpha = " + fmt(d.Calpha) + (law.slope > 0 ? " < " : " > ") + fmt(law.intercept) +
+                ", i.e. alpha = " + fmt(d.alpha) + " < 0 (Eq. 29): dx must be at " +
+                (law.slope > 0 ? "most" : "least") + " kappa H / " + fmt(law.intercept) + " = " +
+                fmt(kappa * d.H / law.intercept) + " m");
         }
         d.mode = "dx given: alpha from the similarity criterion (Eq. 30)";
     }

@@ -145,7 +145,7 @@ std::vector<BadInput> catalogue()
          }, {"0/lagrangian/fluid/id"}, "blockParticles"},
         {"designNonPositiveN", channel, "channelDesign", [](const CaseRunner& c) { c.setEntry("system/channelDesignDict", "n", "0"); },
          {"channelDesignDict:", "n"}},
-        {"designNoSolution", channel, "channelDesign", [](const CaseRunner& c) { append(c, "system/channelDesignDict", "dx 0.5;\n"); replace(c, "system/channelDesignDict", "alpha           0.01;", ""); },
+        {"designNoSolution", channel, "channelDesign", [](const CaseRunner& c) { append(c, "system/channelDesignDict", "dx 0.005;\n"); replace(c, "system/channelDesignDict", "alpha           0.0025;", ""); },
          {"channelDesignDict:", "dx"}},
         {"postProcessNotAChannel", tank, "postProcess", [](const CaseRunner&) {}, {"constant/g", "slope"}, "blockParticles", "-func openChannel"},
         {"postProcessNoSuchTime", "openChannel/ljOnlyChannel2D", "postProcess", [](const CaseRunner&) {}, {"no time folder"}, "blockParticles", "-func openChannel -time 99"},
