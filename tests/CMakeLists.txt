@@ -48,5 +48,10 @@ endif()
 
 # The bad-input catalogue: every application refuses each class of bad input (exit 1).
 sphfoam_test_dir(badInput sphFoamIO)
+# Stability stress tests: short forms here (SPHFOAM_STRESS_SCALE, default 0.01);
+# tests/stress/run runs the full durations.
+sphfoam_test_dir(stress sphFoamIO SERIAL)
 target_sources(test_badInput PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation/CaseRunner.C)
 add_dependencies(test_badInput sphFoam blockParticles channelDesign postProcess)
+target_sources(test_stress PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation/CaseRunner.C)
+add_dependencies(test_stress sphFoam blockParticles channelDesign)

@@ -1,0 +1,189 @@
+// Stability stress tests (label stress): each case must run stable or stop
+// through a run-time guard (exit 2, with its message), never write a
+// non-finite field, and the still tank must keep every particle and its
+// hydrostatic pressure. Durations are the times scaled by
+// SPHFOAM_STRESS_SCALE (default 0.01, the short form CI runs; tests/stress/run
+// sets 1). One "[ stress ]" line a case: simulated time, wall time, particles
+// outside the domain, pressure error (tank), exit code and guard message.
+#include "../validation/CaseRunner.H"
+
+#include "timeFolders/TimeFolderReader.H"
+#include "timeFolders/TimeName.H"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+
+using namespace sphFoam;
+
+namespace
+{
+double scale()
+{
+    const char* s = std::getenv("SPHFOAM_STRESS_SCALE");
+    return s ? std::atof(s) : 0.01;
+}
+
+std::string guardLine(const test::CaseRunner& c)
+{
+    std::ifstream in(c.dir() / "log.sphFoam");
+    std::string line, last;
+    while (std::getline(in, line))
+        if (line.find("guard") != std::string::npos || line.find("Guard") != std::string::npos) last = line;
+    return last;
+}
+
+struct Outcome
+{
+    int exit = -1;
+    std::size_t outside = 0, nonFinite = 0, particles = 0;
+    double pressureRms = -1;   //!< fraction of rho0 g H (tank only)
+    double t = 0, wall = 0;
+};
+
+//- Run a prepared case to endTime; read the last time written.
+Outcome runCase(const test::CaseRunner& c, double endTime, const dvec& lo, const dvec& hi, bool tank = false,
+                double dx = 0)
+{
+    Outcome o;
+    c.setEntry("system/controlDict", "endTime", std::to_string(endTime));
+    c.setEntry("system/controlDict", "writeInterval", std::to_string(endTime / 2));
+    EXPECT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
+    const auto t0 = std::chrono::steady_clock::now();
+    o.exit = c.run("sphFoam");
+    o.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto times = io::listTimeFolders(c.dir());
+    if (times.empty()) return o;
+    o.t = times.back().value;
+    const io::FieldSet f = io::readCloud(c.dir(), times.back().name, "fluid");
+    o.particles = f.positions.size();
+    const auto& p = f.scalars.at("p");
+    const auto& rho = f.scalars.at("rho");
+    double zTop = -1e300;
+    for (std::size_t i = 0; i < f.positions.size(); ++i)
+    {
+        const dvec& x = f.positions[i];
+        const dvec& U = f.vectors.at("U")[i];
+        if (!std::isfinite(x.x) || !std::isfinite(x.z) || !std::isfinite(U.x) || !std::isfinite(U.z) ||
+            !std::isfinite(p[i]) || !std::isfinite(rho[i]))
+            ++o.nonFinite;
+        if (x.x < lo.x || x.x > hi.x || x.z < lo.z || x.z > hi.z) ++o.outside;
+        zTop = std::max(zTop, x.z);
+    }
+    if (tank)
+    {
+        const double rho0 = 1000, g = 9.81, H = zTop + 0.5 * dx;
+        double sum2 = 0;
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < f.positions.size(); ++i)
+        {
+            const dvec& x = f.positions[i];
+            if (x.x < 0.1 || x.x > 0.9 || x.z < 0.1 || x.z > H - 0.1) continue;
+            const double e = p[i] - rho0 * g * (H - x.z);
+            sum2 += e * e;
+            ++n;
+        }
+        o.pressureRms = n ? std::sqrt(sum2 / double(n)) / (rho0 * g * H) : -1;
+    }
+    return o;
+}
+
+void report(const std::string& name, const test::CaseRunner& c, const Outcome& o)
+{
+    std::cout << "[ stress ] " << name << " | t " << o.t << " s | wall " << o.wall << " s | particles " << o.particles
+              << " | outside " << o.outside << " | non-finite " << o.nonFinite << " | pressure RMS "
+              << (o.pressureRms < 0 ? std::string("-") : std::to_string(100 * o.pressureRms) + " %") << " | exit "
+              << o.exit << (o.exit == 2 ? " | guard: " + guardLine(c) : std::string()) << std::endl;
+    EXPECT_TRUE(o.exit == 0 || o.exit == 2) << c.logTail("sphFoam");
+    EXPECT_EQ(o.nonFinite, 0u);
+}
+
+//- periodicChannel2D re-designed with these inputs (channelDesignDict entries).
+test::CaseRunner channel(const std::string& name, const std::function<void(const test::CaseRunner&)>& edit)
+{
+    test::CaseRunner c("openChannel/periodicChannel2D", "stress_" + name);
+    edit(c);
+    c.setEntry("system/controlDict", "startFrom", "startTime");
+    EXPECT_EQ(c.run("channelDesign"), 0) << c.logTail("channelDesign");
+    return c;
+}
+
+const dvec channelLo(-1e300, 0, -0.05), channelHi(1e300, 0, 1.5);
+} // namespace
+
+TEST(Stress, stillTank100s)
+{
+    test::CaseRunner c("validation/hydrostaticTank2D", "stress_tank");
+    const Outcome o = runCase(c, 100 * scale(), dvec(0, 0, 0), dvec(1, 0, 1.2), true, 0.02);
+    report("still tank, 100 s x scale", c, o);
+    EXPECT_EQ(o.exit, 0);
+    EXPECT_EQ(o.outside, 0u);
+    EXPECT_LE(o.pressureRms, 0.015);   // 1 % is the goal at 100 s; 1.5 % the tank test's bound
+}
+
+TEST(Stress, channelAtFroude5)
+{
+    // q = 5, n = 0.012, S0 = 0.05: H = 0.45 m, V = 11 m/s, Fr = 5.2.
+    auto c = channel("froude5", [](const test::CaseRunner& c) {
+        c.setEntry("system/channelDesignDict", "q", "5");
+        c.setEntry("system/channelDesignDict", "n", "0.012");
+        c.setEntry("system/channelDesignDict", "S0", "0.05");
+    });
+    report("channel at Froude 5.2, 100 s x scale", c, runCase(c, 100 * scale(), channelLo, channelHi));
+}
+
+TEST(Stress, channelAlphaRange)
+{
+    for (const char* alpha : {"0", "0.03"})
+    {
+        auto c = channel(std::string("alpha") + alpha, [&](const test::CaseRunner& c) {
+            c.setEntry("system/channelDesignDict", "alpha", "0.0025;\ndx 0.0577");
+        });
+        c.setEntry("system/sphSchemes", "    alpha", alpha);
+        report(std::string("channel, alpha ") + alpha + ", 60 s x scale", c,
+               runCase(c, 60 * scale(), channelLo, channelHi));
+    }
+}
+
+TEST(Stress, channelDaRange)
+{
+    for (const char* dx : {"0.0115", "0.16"})   // Da = 0.02 and 0.28 of H = 0.577 m
+    {
+        // Geometry and a C_rough from the paper's law (this solver's own refuses
+        // Da = 0.02: its a/v* there makes Eq. 25 unsolvable); the test is stability.
+        auto c = channel(std::string("dx") + dx, [&](const test::CaseRunner& c) {
+            c.setEntry("system/channelDesignDict", "calibration", "paper");
+            c.setEntry("system/channelDesignDict", "alpha", std::string("0.03;\ndx ") + dx);
+            c.setEntry("system/channelDesignDict", "length", dx == std::string("0.0115") ? "0.5" : "2");
+        });
+        report(std::string("channel, dx ") + dx + ", 30 s x scale", c, runCase(c, 30 * scale(), channelLo, channelHi));
+    }
+}
+
+TEST(Stress, channelCrough005)
+{
+    auto c = channel("crough", [](const test::CaseRunner&) {});
+    c.setEntry("constant/boundaryProperties", "        Crough", "0.05");
+    report("channel, C_rough 0.05, 60 s x scale", c, runCase(c, 60 * scale(), channelLo, channelHi));
+}
+
+TEST(Stress, millionStepsTinyTank)
+{
+    // 10^6 steps x scale of a 0.3 m tank at dx = 0.05 (36 particles), fixed dt.
+    test::CaseRunner c("validation/hydrostaticTank2D", "stress_tiny");
+    c.setEntry("system/blockParticlesDict", "dx", "0.05");
+    c.setEntry("system/blockParticlesDict", "dxc", "0.02");
+    c.setEntry("constant/boundaryProperties", "    r0", "0.05");
+    c.setEntry("system/controlDict", "adjustTimeStep", "no");
+    c.setEntry("system/controlDict", "deltaT", "2e-4");
+    const Outcome o = runCase(c, 1e6 * scale() * 2e-4, dvec(0, 0, 0), dvec(1, 0, 1.2));
+    report("tiny tank, 1e6 steps x scale", c, o);
+    EXPECT_EQ(o.exit, 0);
+    EXPECT_EQ(o.outside, 0u);
+}
