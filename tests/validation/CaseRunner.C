@@ -53,4 +53,11 @@ std::string CaseRunner::logTail(const std::string& app, int lines) const
     for (const auto& l : tail) s += l + "\n";
     return s;
 }
+std::string CaseRunner::readFile(const std::filesystem::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
 } // namespace sphFoam::test

@@ -27,6 +27,12 @@ public:
     //- The last lines of log.<app> (for failure messages).
     std::string logTail(const std::string& app, int lines = 20) const;
 
+    //- The whole of log.<app>.
+    std::string log(const std::string& app) const { return readFile(dir_ / ("log." + app)); }
+
+    //- A file's bytes (empty when it cannot be read).
+    static std::string readFile(const std::filesystem::path& file);
+
 private:
     std::filesystem::path dir_;
 };

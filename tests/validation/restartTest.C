@@ -19,13 +19,7 @@ namespace fs = std::filesystem;
 
 namespace
 {
-std::string bytes(const fs::path& f)
-{
-    std::ifstream in(f, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+std::string bytes(const fs::path& f) { return test::CaseRunner::readFile(f); }
 
 void smallDamBreak(const test::CaseRunner& c)
 {
@@ -103,10 +97,7 @@ TEST(Restart, sigkillDuringWritesLeavesCompleteTimesAndRestarts)
         const std::string latest = times.back().name;
         c.setEntry("system/controlDict", "endTime", std::to_string(times.back().value + 5e-4));
         ASSERT_EQ(c.run("sphFoam"), 0) << c.logTail("sphFoam");
-        std::ifstream log(c.dir() / "log.sphFoam");
-        std::stringstream ss;
-        ss << log.rdbuf();
-        EXPECT_NE(ss.str().find("Reading particles from " + latest + "/lagrangian"), std::string::npos) << latest;
+        EXPECT_NE(c.log("sphFoam").find("Reading particles from " + latest + "/lagrangian"), std::string::npos) << latest;
         c.setEntry("system/controlDict", "endTime", "100");
     }
 }

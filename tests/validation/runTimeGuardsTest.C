@@ -16,14 +16,6 @@ using namespace sphFoam;
 
 namespace
 {
-std::string readLog(const test::CaseRunner& c, const std::string& app)
-{
-    std::ifstream in(c.dir() / ("log." + app));
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 //- A cheap dam break: dx = 0.05 m.
 void coarsen(const test::CaseRunner& c)
 {
@@ -40,7 +32,7 @@ TEST(RunTimeGuards, densityOutOfBandStopsWithExitCode2)
     ASSERT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
     // The surge compresses the water by more than 1 % within the first tenth of a second.
     EXPECT_EQ(c.run("sphFoam"), 2) << c.logTail("sphFoam");
-    const std::string log = readLog(c, "sphFoam");
+    const std::string log = c.log("sphFoam");
     EXPECT_NE(log.find("RUN-TIME GUARD"), std::string::npos);
     EXPECT_NE(log.find("outside rho0 (1 +- 0.01"), std::string::npos);
     EXPECT_NE(log.find("particle "), std::string::npos) << "the message names particles";
@@ -67,7 +59,7 @@ TEST(RunTimeGuards, sigtermWritesNowAndTheRunRestarts)
     const int status = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 0) << c.logTail("sphFoam");
-    EXPECT_NE(readLog(c, "sphFoam").find("Caught signal 15"), std::string::npos) << c.logTail("sphFoam");
+    EXPECT_NE(c.log("sphFoam").find("Caught signal 15"), std::string::npos) << c.logTail("sphFoam");
     auto times = io::listTimeFolders(c.dir());
     ASSERT_GE(times.size(), 2u) << "a time folder written at the signal";
     const double stoppedAt = times.back().value;
@@ -79,6 +71,6 @@ TEST(RunTimeGuards, sigtermWritesNowAndTheRunRestarts)
     ASSERT_EQ(c.run("sphFoam"), 0) << c.logTail("sphFoam");
     times = io::listTimeFolders(c.dir());
     EXPECT_NEAR(times.back().value, endTime, 1e-6);
-    EXPECT_NE(readLog(c, "sphFoam").find("Reading particles from " + io::listTimeFolders(c.dir())[1].name),
+    EXPECT_NE(c.log("sphFoam").find("Reading particles from " + io::listTimeFolders(c.dir())[1].name),
               std::string::npos);
 }
