@@ -5,6 +5,8 @@
 #include "sph/eos/Tait.H"
 
 #include <cmath>
+#include <functional>
+#include <random>
 
 namespace sphFoam
 {
@@ -24,6 +26,9 @@ FluidBlock FluidBlock::read(const std::string& name, const Dictionary& d, int di
     if (dimension == 2) b.min.y = b.max.y = 0;
     b.velocity = d.getOrDefault<dvec>("velocity", dvec(0, 0, 0));
     b.freeSurface = d.getOrDefault<double>("freeSurface", b.max.z);
+    if (d.found("jitter"))
+        b.jitter = d.getCheck<double>("jitter", [](double v) { return v >= 0 && v < 0.5; },
+                                      "a fraction of dx in [0, 0.5)");
     if (const Dictionary* p = d.findDict("velocityProfile"))
     {
         p->getWord("type", {"logLaw"});
@@ -55,6 +60,8 @@ void FluidBlock::fill(ParticleSet& fluid, const SceneParameters& scene) const
     const long nx = count(0), ny = scene.dimension == 3 ? count(1) : 1, nz = count(2);
     const TaitEquationOfState eos(scene.rho0, scene.cs, scene.gamma);
     const double mass = scene.rho0 * std::pow(dx, scene.dimension);
+    std::mt19937_64 gen(std::hash<std::string>{}(name));
+    std::uniform_real_distribution<double> offset(-jitter * dx, jitter * dx);
     for (long k = 0; k < nz; ++k)
         for (long j = 0; j < ny; ++j)
             for (long i = 0; i < nx; ++i)
@@ -62,6 +69,12 @@ void FluidBlock::fill(ParticleSet& fluid, const SceneParameters& scene) const
                 Particle q;
                 q.x = dvec(min.x + (i + 0.5) * dx, scene.dimension == 3 ? min.y + (j + 0.5) * dx : 0.0,
                            min.z + (k + 0.5) * dx);
+                if (jitter > 0)
+                {
+                    q.x.x += offset(gen);
+                    if (scene.dimension == 3) q.x.y += offset(gen);
+                    q.x.z += offset(gen);
+                }
                 q.U = rvec(velocity);
                 if (logLaw)
                 {

@@ -5,6 +5,9 @@
 // A channel block may start from the design's log-law profile instead of a
 // uniform velocity, so that a run starts near equilibrium:
 //   velocityProfile { type logLaw; a $a; b $b; ks $ks; bed 0; }
+// jitter f (0 <= f < 0.5, default 0) moves each particle by a uniform random
+// offset in [-f dx, f dx] along each axis (a fixed seed per block: the same
+// case gives the same particles): a start off the lattice, for stress tests.
 #pragma once
 
 #include "ParticleSet.H"
@@ -27,6 +30,7 @@ struct FluidBlock
     //  u(z) = max(0, a ln((z - bed)/ks) + b), replacing velocity.x.
     bool logLaw = false;
     double a = 0, b = 0, ks = 0, bed = 0;
+    double jitter = 0;                  //!< random offset, fraction of dx per axis
     const Dictionary* dict = nullptr;   //!< where it was defined (for messages)
 
     //- Read `name { type box; min (..); max (..); velocity (..); freeSurface z; }`.

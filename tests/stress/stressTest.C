@@ -173,6 +173,23 @@ TEST(Stress, channelCrough005)
     report("channel, C_rough 0.05, 60 s x scale", c, runCase(c, 60 * scale(), channelLo, channelHi));
 }
 
+TEST(Stress, perturbedStartTank)
+{
+    // Initial positions perturbed by up to +-0.2 dx (blockParticles jitter).
+    test::CaseRunner c("validation/hydrostaticTank2D", "stress_jitter");
+    std::ifstream in(c.dir() / "system" / "blockParticlesDict");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string text = ss.str();
+    const auto at = text.find("type        box;");
+    ASSERT_NE(at, std::string::npos) << "the tank's fluid block";
+    text.insert(at, "jitter 0.2; ");
+    std::ofstream(c.dir() / "system" / "blockParticlesDict") << text;
+    const Outcome o = runCase(c, 100 * scale(), dvec(0, 0, 0), dvec(1, 0, 1.2), true, 0.02);
+    report("still tank from +-0.2 dx perturbed positions, 100 s x scale", c, o);
+    EXPECT_EQ(o.outside, 0u);
+}
+
 TEST(Stress, millionStepsTinyTank)
 {
     // 10^6 steps x scale of a 0.3 m tank at dx = 0.05 (36 particles), fixed dt.
