@@ -22,7 +22,6 @@ function(sphfoam_test_dir dir)
   target_compile_definitions(test_${dir} PRIVATE
     SPHFOAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SPHFOAM_TEST_DATA="${SPHFOAM_TEST_DATA}"
-    SPHFOAM_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
     SPHFOAM_BIN_DIR="${SPHFOAM_BIN_DIR}")
   gtest_discover_tests(test_${dir} PROPERTIES LABELS ${dir} RUN_SERIAL ${serial} DISCOVERY_TIMEOUT 60)
 endfunction()

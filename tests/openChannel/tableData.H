@@ -13,7 +13,7 @@ using Row = std::map<std::string, double>;
 
 inline std::vector<Row> readTable(const std::string& name)
 {
-    std::ifstream is(std::string(SPHFOAM_SHARED_DIR) + "/data/" + name);
+    std::ifstream is(std::string(SPHFOAM_TEST_DATA) + "/reference/" + name);
     std::vector<Row> rows;
     std::string line;
     std::vector<std::string> header;

@@ -22,7 +22,7 @@ struct Point { double T, Z; };
 
 std::vector<Point> martinMoyce()
 {
-    std::ifstream in(std::string(SPHFOAM_SHARED_DIR) + "/data/martin_moyce_1952.csv");
+    std::ifstream in(std::string(SPHFOAM_TEST_DATA) + "/reference/martin_moyce_1952.csv");
     std::vector<Point> pts;
     for (std::string line; std::getline(in, line);)
     {
