@@ -124,8 +124,9 @@ int main(int argc, char** argv)
             {
                 if (args.dryRun()) { std::cout << std::setw(10) << t.name << "  (dry run)\n"; continue; }
                 const ParticleSet fluid = readParticles(caseDir, t.name, "fluid");
-                report(t.name, analyseOpenChannel(fluid, in));
-                writeOpenChannel(caseDir, t.name, analyseOpenChannel(fluid, in));
+                const OpenChannelResult r = analyseOpenChannel(fluid, in);
+                writeOpenChannel(caseDir, t.name, r);
+                report(t.name, r);
             }
             return 0;
         });
