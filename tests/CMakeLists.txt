@@ -34,7 +34,7 @@ sphfoam_test_dir(sph sphFoamSolver)
 
 # Validation: whole tutorial runs through the installed applications (minutes).
 sphfoam_test_dir(validation sphFoamIO SERIAL)
-add_dependencies(test_validation sphFoam blockParticles)
+add_dependencies(test_validation sphFoam blockParticles postProcess)
 sphfoam_test_dir(cpuBackend sphFoamCpu)
 sphfoam_test_dir(openChannel sphFoamOpenChannel)
 add_dependencies(test_openChannel channelDesign)

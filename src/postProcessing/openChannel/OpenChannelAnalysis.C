@@ -4,6 +4,7 @@
 #include "ks.H"
 #include "manning.H"
 #include "openChannelConstants.H"
+#include "SummaryText.H"
 
 #include "dictionary/Dictionary.H"
 
@@ -180,14 +181,8 @@ OpenChannelResult analyseOpenChannel(const ParticleSet& fluid, const OpenChannel
 
 std::string openChannelSummaryText(const OpenChannelResult& r, const std::string& timeName)
 {
-    std::ostringstream os;
-    os << foamFileHeader("dictionary", "summary", "postProcessing/openChannel/" + timeName).toString() << "\n";
-    auto put = [&](const char* k, double v, const char* c) {
-        std::string kv = std::string(k) + std::string(16 - std::min<std::size_t>(15, std::string(k).size()), ' ')
-                       + formatScalar(v, 8) + ";";
-        if (kv.size() < 36) kv += std::string(36 - kv.size(), ' ');
-        os << kv << "// " << c << "\n";
-    };
+    SummaryText summary("openChannel", timeName);
+    const auto put = [&](const char* k, double v, const char* c) { summary.put(k, v, c); };
     put("H", r.H, "depth: fluid volume / (L B) (m)");
     put("V", r.V, "mean velocity q/H (m/s)");
     put("q", r.q, "discharge per unit width (m^2/s)");
@@ -213,6 +208,6 @@ std::string openChannelSummaryText(const OpenChannelResult& r, const std::string
         put("snapshots", r.snapshots, "time folders averaged");
     }
     put("zFitFrom", r.zFitFrom, "lower end of the fit range (m): 0.1 H or above the friction layer");
-    return os.str();
+    return summary.str();
 }
 } // namespace sphFoam
