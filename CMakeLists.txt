@@ -13,6 +13,7 @@ endif()
 option(SPHFOAM_DOUBLE "Compute in double precision (reference builds); float otherwise" OFF)
 option(SPHFOAM_TESTS "Build the GoogleTest suite" ON)
 option(SPHFOAM_CUDA "Build the CUDA back end when a CUDA toolkit is found" ON)
+option(SPHFOAM_MPI "Build sphFoam -parallel when MPI is found" ON)
 
 # CUDA is optional: without a toolkit the CPU-only build goes on with no error.
 set(SPHFOAM_HAVE_CUDA OFF)
@@ -34,6 +35,16 @@ find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 find_package(ZLIB REQUIRED)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# MPI is optional too: without it sphFoam -parallel says so (decomposePar and
+# reconstructPar need no MPI).
+set(SPHFOAM_HAVE_MPI OFF)
+if(SPHFOAM_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(SPHFOAM_HAVE_MPI ON)
+  endif()
+endif()
+message(STATUS "sphFoam: MPI ${SPHFOAM_HAVE_MPI}")
 
 # Hot loops: no libm calls per pair are wanted, but guards (NaN checks) must keep
 # working, so no -ffast-math: only the safe parts of it.

@@ -34,11 +34,15 @@ sphfoam_test_dir(sph sphFoamSolver)
 
 # Validation: whole tutorial runs through the installed applications (minutes).
 sphfoam_test_dir(validation sphFoamIO SERIAL)
-add_dependencies(test_validation sphFoam blockParticles postProcess)
+add_dependencies(test_validation sphFoam blockParticles postProcess channelDesign decomposePar reconstructPar)
 sphfoam_test_dir(cpuBackend sphFoamCpu)
 sphfoam_test_dir(openChannel sphFoamOpenChannel)
 add_dependencies(test_openChannel channelDesign)
 sphfoam_test_dir(postProcessing sphFoamPostProcessing)
+# Decomposition, and decomposePar / reconstructPar round trips on tutorial cases.
+sphfoam_test_dir(parallel sphFoamParallel)
+target_sources(test_parallel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation/CaseRunner.C)
+add_dependencies(test_parallel blockParticles decomposePar reconstructPar)
 
 # CUDA back end against the CPU back end (label gpu: Alltest skips it without a GPU).
 if(SPHFOAM_HAVE_CUDA)
@@ -51,6 +55,6 @@ sphfoam_test_dir(badInput sphFoamIO)
 # tests/stress/run runs the full durations.
 sphfoam_test_dir(stress sphFoamIO SERIAL)
 target_sources(test_badInput PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation/CaseRunner.C)
-add_dependencies(test_badInput sphFoam blockParticles channelDesign postProcess)
+add_dependencies(test_badInput sphFoam blockParticles channelDesign postProcess decomposePar reconstructPar)
 target_sources(test_stress PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation/CaseRunner.C)
 add_dependencies(test_stress sphFoam blockParticles channelDesign)

@@ -7,7 +7,9 @@
 //   U     velocity (rvec)
 //   rho   density, p pressure, mass (real)
 //   patch patch id: fluidPatch (-1) for fluid particles, >= 0 the index of the
-//         boundary patch (named boundary group) a boundary particle belongs to
+//         boundary patch (named boundary group) a boundary particle belongs to;
+//         ghostPatch (-2) for a parallel run's copies of another rank's fluid
+//         particles (neighbours only: their own rates and limits are not used)
 //   id    persistent particle id (int64), kept through re-sorting and restarts
 //
 // applyPermutation(order) reorders every array together so that the solver can
@@ -40,6 +42,8 @@ class ParticleSet
 public:
     //- The patch id fluid particles carry.
     static constexpr int fluidPatch = -1;
+    //- The patch id of ghost fluid particles (parallel runs: ParallelBackend).
+    static constexpr int ghostPatch = -2;
 
     std::string name;                //!< "fluid", "boundary", ... (for messages)
 

@@ -38,6 +38,13 @@ public:
     virtual void reorder() = 0;
     //- Copy the fluid state (x, U, rho, p, and the rest) back into a ParticleSet.
     virtual void download(ParticleSet& fluid) = 0;
+    //- Replace x, U and rho of every fluid particle by those of fluid, which is
+    //  in download()'s order (a parallel run refreshes its ghosts this way
+    //  before each evaluation). FatalError where a back end does not offer it.
+    virtual void upload(const ParticleSet& fluid);
+    //- Called by the time loop before each step: a parallel run migrates
+    //  particles between ranks and rebuilds its ghosts here. Nothing by default.
+    virtual void beginStep() {}
     //- Fluid particles outside the domain (non-periodic axes).
     virtual std::size_t countOutside() const = 0;
 };

@@ -66,7 +66,14 @@ void printScene(const SceneParameters& s, const Backend& b, const Integrator& in
 
 RunSummary runSph(const ArgList& args, const BackendFactory& factory)
 {
-    const auto& caseDir = args.caseDir();
+    RunOptions options;
+    options.caseDir = args.caseDir();
+    return runSph(args, factory, options);
+}
+
+RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunOptions& options)
+{
+    const auto& caseDir = options.caseDir;
     Time time(caseDir);
     SceneParameters scene = SceneParameters::read(caseDir);
 
@@ -158,7 +165,7 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory)
     };
 
     std::vector<std::unique_ptr<FunctionObject>> functions;
-    if (!args.found("noFunctionObjects"))
+    if (options.functionObjects && !args.found("noFunctionObjects"))
         functions = readFunctionObjects(time.controlDict(),
             FunctionObjectContext{caseDir, start, scene.dimension, scene.lower, scene.upper, scene.periodic});
     ParticleSet sampled;
@@ -189,6 +196,7 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory)
         // By the global step index (restored on restart), so that a restarted run
         // reorders at the same steps as one that went through.
         if (time.timeIndex() > 0 && time.timeIndex() % scene.reorderInterval == 0) backend->reorder();
+        backend->beginStep();
         const StepLimits limits = integrator->advance(*backend, chooseDt);
         if (time.value() < scene.relaxDuration) backend->scaleVelocity(std::exp(-time.deltaT() / scene.relaxTimeScale));
         ++time;

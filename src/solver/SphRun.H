@@ -6,6 +6,7 @@
 #include "Backend.H"
 #include "SceneParameters.H"
 
+#include <filesystem>
 #include <functional>
 #include <memory>
 
@@ -25,6 +26,16 @@ struct RunSummary
     double gpips() const { return loopSeconds > 0 ? double(pairs) / loopSeconds * 1e-9 : 0; }
 };
 
+//- Where and how runSph runs: the case directory (a parallel rank's
+//  processorN/, else -case), and whether the controlDict's functions run.
+struct RunOptions
+{
+    std::filesystem::path caseDir;
+    bool functionObjects = true;
+};
+
 //- Run the case of args; returns the summary. Throws FatalError on bad input.
 RunSummary runSph(const ArgList& args, const BackendFactory& factory);
+//- The same in options.caseDir (-noFunctionObjects also turns the functions off).
+RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunOptions& options);
 } // namespace sphFoam

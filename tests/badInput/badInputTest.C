@@ -11,6 +11,7 @@
 #include <set>
 #include <cstdlib>
 #include <sstream>
+#include <stdexcept>
 
 namespace fs = std::filesystem;
 using sphFoam::test::CaseRunner;
@@ -70,6 +71,13 @@ std::set<std::string> snapshot(const fs::path& dir)
 
 const char* tank = "validation/hydrostaticTank2D";
 const char* channel = "openChannel/periodicChannel2D";
+const char* damBreak = "damBreak/damBreak2D";   // system/decomposeParDict: 2 subdomains, balanced along x
+
+//- decomposePar run on the case first (for the classes reconstructPar or a second decomposePar refuses).
+void decompose(const CaseRunner& c)
+{
+    if (c.run("decomposePar") != 0) throw std::runtime_error("decomposePar failed:\n" + c.logTail("decomposePar"));
+}
 
 std::vector<BadInput> catalogue()
 {
@@ -151,6 +159,27 @@ std::vector<BadInput> catalogue()
         {"postProcessNoSuchTime", "openChannel/ljOnlyChannel2D", "postProcess", [](const CaseRunner&) {}, {"no time folder"}, "blockParticles", "-func openChannel -time 99"},
         {"postProcessBadTimeRange", "openChannel/ljOnlyChannel2D", "postProcess", [](const CaseRunner&) {}, {"-time", "1:x"}, "blockParticles", "-func openChannel -time 1:x"},
         {"postProcessUnknownFunction", tank, "postProcess", [](const CaseRunner&) {}, {"unknown function", "openChannel"}, "blockParticles", "-func probes"},
+        {"decomposeMissingDict", damBreak, "decomposePar", [](const CaseRunner& c) { fs::remove(c.dir() / "system/decomposeParDict"); },
+         {"cannot find", "system/decomposeParDict", "etc/caseDicts/decomposeParDict"}, "blockParticles"},
+        {"decomposeSubdomainsNotN", damBreak, "decomposePar", [](const CaseRunner& c) {
+             c.setEntry("system/decomposeParDict", "method", "simple");
+             c.setEntry("system/decomposeParDict", "numberOfSubdomains", "3");
+         }, {"decomposeParDict:", "'n'", "(2 1 1)", "numberOfSubdomains is 3"}, "blockParticles"},
+        {"decomposeUnknownMethod", damBreak, "decomposePar", [](const CaseRunner& c) { c.setEntry("system/decomposeParDict", "method", "scotch"); },
+         {"decomposeParDict:", "method", "scotch", "simple", "balanced"}, "blockParticles"},
+        {"decomposeEmptyProcessor", damBreak, "decomposePar", [](const CaseRunner& c) { c.setEntry("system/decomposeParDict", "method", "simple"); },
+         {"decomposeParDict:", "method", "processor1", "no fluid particle", "balanced"}, "blockParticles"},
+        {"decomposeAlreadyDecomposed", damBreak, "decomposePar", decompose, {"already decomposed", "-force"}, "blockParticles"},
+        {"reconstructNoProcessorFolders", damBreak, "reconstructPar", [](const CaseRunner&) {}, {"no processor folders", "decomposePar"}, "blockParticles"},
+        {"reconstructTimeMissingInAProcessor", damBreak, "reconstructPar", [](const CaseRunner& c) {
+             decompose(c);
+             fs::copy(c.dir() / "processor0/0", c.dir() / "processor0/0.5", fs::copy_options::recursive);
+         }, {"time 0.5", "processor1"}, "blockParticles"},
+        {"reconstructDuplicatedIds", damBreak, "reconstructPar", [](const CaseRunner& c) {
+             decompose(c);
+             fs::remove_all(c.dir() / "processor1/0/lagrangian/fluid");
+             fs::copy(c.dir() / "processor0/0/lagrangian/fluid", c.dir() / "processor1/0/lagrangian/fluid", fs::copy_options::recursive);
+         }, {"fluid particle id", "processor0", "processor1"}, "blockParticles"},
     };
 }
 } // namespace
@@ -175,7 +204,7 @@ INSTANTIATE_TEST_SUITE_P(Classes, BadInputCatalogue, ::testing::ValuesIn(catalog
 
 TEST(BadInput, missingCaseDirectory)
 {
-    for (const char* app : {"blockParticles", "sphFoam", "channelDesign", "postProcess"})
+    for (const char* app : {"blockParticles", "sphFoam", "channelDesign", "postProcess", "decomposePar", "reconstructPar"})
     {
         const fs::path log = fs::temp_directory_path() / "sphFoam-bad-missingCase.log";
         const std::string cmd = std::string(SPHFOAM_BIN_DIR) + "/" + app + " -case /nonexistent/case > '" + log.string()

@@ -40,6 +40,15 @@ int CaseRunner::run(const std::string& app, const std::string& args) const
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+int CaseRunner::runParallel(const std::string& app, int np, const std::string& args) const
+{
+    const std::string cmd = "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(np) + " "
+                          + std::string(SPHFOAM_BIN_DIR) + "/" + app + " -parallel -case '" + dir_.string() + "' " + args
+                          + " > '" + (dir_ / ("log." + app + "-parallel")).string() + "' 2>&1";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 std::string CaseRunner::logTail(const std::string& app, int lines) const
 {
     std::ifstream in(dir_ / ("log." + app));

@@ -23,6 +23,9 @@ public:
     //- Run an installed application on the case; returns its exit code.
     //  Output goes to log.<app>.
     int run(const std::string& app, const std::string& args = "") const;
+    //- mpirun -np np app -parallel -case dir args > log.<app>-parallel (as root
+    //  and on fewer cores than ranks too: --allow-run-as-root --oversubscribe).
+    int runParallel(const std::string& app, int np, const std::string& args = "") const;
 
     //- The last lines of log.<app> (for failure messages).
     std::string logTail(const std::string& app, int lines = 20) const;

@@ -157,6 +157,16 @@ public:
         out = fluid_;
     }
 
+    void upload(const ParticleSet& in) override
+    {
+        if (in.size() != fluid_.size())
+            throw FatalError("CpuBackend::upload: " + std::to_string(in.size()) + " particles for "
+                             + std::to_string(fluid_.size()));
+        fluid_.x = in.x;
+        fluid_.U = in.U;
+        fluid_.rho = in.rho;
+    }
+
     std::size_t countOutside() const override { return grid_.countOutside(fluid_.x); }
 
 private:
@@ -293,6 +303,9 @@ private:
 
         acc_[i] = acc;
         drho_[i] = rates.drho;
+        // A ghost (parallel runs) lacks the neighbours beyond the halo: its
+        // rates are not used and must not limit the step.
+        if (fluid_.patch[i] == ParticleSet::ghostPatch) return;
         local.maxAcc = std::max(local.maxAcc, double(magSqr(acc)));
         local.maxMu = std::max(local.maxMu, double(rates.muMax));
         local.maxSpeed = std::max(local.maxSpeed, double(magSqr(v)));

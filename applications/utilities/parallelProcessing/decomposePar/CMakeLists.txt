@@ -1,0 +1,2 @@
+sphfoam_application(decomposePar decomposePar.C)
+target_link_libraries(decomposePar PRIVATE sphFoamParallel)

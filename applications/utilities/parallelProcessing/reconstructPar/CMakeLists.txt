@@ -1,0 +1,2 @@
+sphfoam_application(reconstructPar reconstructPar.C)
+target_link_libraries(reconstructPar PRIVATE sphFoamParallel)

@@ -1,0 +1,134 @@
+#include "ProcessorCase.H"
+
+#include "Decomposition.H"
+#include "argList/ArgList.H"
+#include "dictionary/Dictionary.H"
+#include "error/error.H"
+#include "timeFolders/TimeFolderReader.H"
+
+#include <algorithm>
+#include <cctype>
+#include <system_error>
+
+namespace fs = std::filesystem;
+
+namespace sphFoam
+{
+namespace
+{
+//- N when name is "processorN" (digits only, no leading zero), else -1.
+long processorNumber(const std::string& name)
+{
+    const std::string prefix = "processor";
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) return -1;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.size() > 9 || (digits.size() > 1 && digits[0] == '0')) return -1;
+    for (char c : digits)
+        if (!std::isdigit(static_cast<unsigned char>(c))) return -1;
+    return std::stol(digits);
+}
+
+template<class T>
+std::vector<T> rowsOf(const std::vector<T>& v, const std::vector<std::size_t>& rows)
+{
+    std::vector<T> out(rows.size());
+    for (std::size_t k = 0; k < rows.size(); ++k) out[k] = v[rows[k]];
+    return out;
+}
+
+template<class Map>
+void appendMap(Map& a, const Map& b, const std::string& kind, const std::string& where)
+{
+    for (auto& [name, values] : a)
+    {
+        const auto f = b.find(name);
+        if (f == b.end()) throw FatalError(where + ": " + kind + " '" + name + "' is missing (the clouds before it have it)");
+        values.insert(values.end(), f->second.begin(), f->second.end());
+    }
+    for (const auto& [name, values] : b)
+        if (!a.count(name)) throw FatalError(where + ": " + kind + " '" + name + "' is not in the clouds before it");
+}
+} // namespace
+
+std::vector<fs::path> processorDirs(const fs::path& caseDir)
+{
+    std::vector<long> numbers;
+    std::error_code ec;
+    for (const fs::directory_entry& e : fs::directory_iterator(caseDir, ec))
+    {
+        const long p = processorNumber(e.path().filename().string());
+        if (p >= 0 && e.is_directory(ec)) numbers.push_back(p);
+    }
+    if (ec) throw FatalError("cannot list " + caseDir.string() + ": " + ec.message());
+    std::sort(numbers.begin(), numbers.end());
+    std::vector<fs::path> dirs;
+    for (std::size_t i = 0; i < numbers.size(); ++i)
+    {
+        if (numbers[i] != long(i))
+            throw FatalError(caseDir.string() + ": " + processorDirName(int(i)) + " is missing (found "
+                             + processorDirName(0) + " to " + processorDirName(int(numbers.back())) + " with gaps)");
+        dirs.push_back(caseDir / processorDirName(int(i)));
+    }
+    return dirs;
+}
+
+std::vector<io::TimeDir> selectedTimes(const ArgList& args, const fs::path& dir, bool firstOnly)
+{
+    std::vector<io::TimeDir> times = io::listTimeFolders(dir);
+    if (times.empty()) throw FatalError("no time folder in " + dir.string());
+    if (args.found("time")) times = selectTimes(times, args.option("time"));
+    else if (firstOnly && !args.found("latestTime")) times = {times.front()};
+    if (args.found("latestTime") && !times.empty()) times = {times.back()};
+    if (times.empty())
+        throw FatalError("-time " + args.option("time") + ": no time folder of " + dir.string() + " selected");
+    return times;
+}
+
+io::TimeInfo timeInfoOrName(const fs::path& dir, const io::TimeDir& time)
+{
+    std::error_code ec;
+    if (fs::is_regular_file(dir / time.name / "uniform" / "time", ec)) return io::readTimeInfo(dir, time.name);
+    return io::TimeInfo{time.value, 0, 0, 0};
+}
+
+CopyFormat copyFormat(const fs::path& caseDir)
+{
+    const fs::path file = caseDir / "system" / "controlDict";
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) throw FatalError("cannot find " + file.string());
+    const Dictionary d = Dictionary::read(file);
+    CopyFormat f;
+    if (d.getWordOrDefault("writeFormat", {"ascii", "binary"}, "ascii") == "binary") f.format = io::StreamFormat::binary;
+    return f;
+}
+
+io::FieldSet selectRows(const io::FieldSet& cloud, const std::vector<std::size_t>& rows)
+{
+    io::FieldSet out;
+    out.positions = rowsOf(cloud.positions, rows);
+    for (const auto& [name, v] : cloud.scalars) out.scalars[name] = rowsOf(v, rows);
+    for (const auto& [name, v] : cloud.vectors) out.vectors[name] = rowsOf(v, rows);
+    for (const auto& [name, v] : cloud.labels) out.labels[name] = rowsOf(v, rows);
+    return out;
+}
+
+void appendRows(io::FieldSet& a, const io::FieldSet& b, const std::string& where)
+{
+    if (a.empty() && a.names().empty())
+    {
+        a = b;
+        return;
+    }
+    appendMap(a.scalars, b.scalars, "scalarField", where);
+    appendMap(a.vectors, b.vectors, "vectorField", where);
+    appendMap(a.labels, b.labels, "labelField", where);
+    a.positions.insert(a.positions.end(), b.positions.begin(), b.positions.end());
+}
+
+void copyFolder(const fs::path& from, const fs::path& to)
+{
+    std::error_code ec;
+    fs::copy(from, to, fs::copy_options::recursive | fs::copy_options::copy_symlinks, ec);
+    if (ec) throw FatalError("cannot copy " + from.string() + " to " + to.string() + ": " + ec.message());
+}
+} // namespace sphFoam

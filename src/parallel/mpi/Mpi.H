@@ -1,0 +1,27 @@
+// The few MPI operations a parallel run needs, behind plain C++ (only the
+// files of sphFoamParallelRun include mpi.h; the library exists only when CMake
+// finds MPI: SPHFOAM_HAVE_MPI).
+#pragma once
+
+#include <vector>
+
+namespace sphFoam
+{
+namespace mpi
+{
+void init(int& argc, char**& argv);
+void finalize();
+[[noreturn]] void abort(int code);
+bool initialized();
+
+int rank();
+int size();
+
+double allReduceMax(double v);
+unsigned long long allReduceSum(unsigned long long v);
+
+//- Every rank's bytes, concatenated in rank order (MPI_Allgatherv); counts
+//  (if given) receives each rank's byte count.
+std::vector<char> allGather(const std::vector<char>& mine, std::vector<int>* counts = nullptr);
+} // namespace mpi
+} // namespace sphFoam

@@ -1,0 +1,232 @@
+#include "ParallelBackend.H"
+
+#include "Mpi.H"
+
+#include "error/error.H"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <unordered_map>
+
+namespace sphFoam
+{
+namespace
+{
+//- One particle on the wire (plain bytes: every rank runs the same build).
+struct WireParticle
+{
+    double x[3];
+    real U[3];
+    real rho, p, mass;
+    std::int64_t id;
+};
+
+void pack(const ParticleSet& s, std::size_t i, std::vector<char>& out)
+{
+    WireParticle w;
+    for (int a = 0; a < 3; ++a) { w.x[a] = s.x[i][a]; w.U[a] = s.U[i][a]; }
+    w.rho = s.rho[i];
+    w.p = s.p[i];
+    w.mass = s.mass[i];
+    w.id = s.id[i];
+    const std::size_t at = out.size();
+    out.resize(at + sizeof w);
+    std::memcpy(out.data() + at, &w, sizeof w);
+}
+
+WireParticle unpack(const std::vector<char>& in, std::size_t k)
+{
+    WireParticle w;
+    std::memcpy(&w, in.data() + k * sizeof w, sizeof w);
+    return w;
+}
+
+std::size_t wireCount(const std::vector<char>& in) { return in.size() / sizeof(WireParticle); }
+
+void append(ParticleSet& s, const WireParticle& w, int patch)
+{
+    s.push_back(dvec(w.x[0], w.x[1], w.x[2]), rvec(w.U[0], w.U[1], w.U[2]), w.rho, w.p, w.mass, patch, w.id);
+}
+} // namespace
+
+ParallelBackend::ParallelBackend(const SceneParameters& scene, const Decomposition& decomposition, const ParticleSet& owned,
+                                 const ParticleSet& boundary, BackendFactory localFactory)
+    : scene_(scene), decomposition_(decomposition), boundary_(boundary), localFactory_(std::move(localFactory)),
+      rank_(mpi::rank()), scratch_("fluid")
+{
+    if (scene.integrator == "verlet")
+        throw FatalError("sphFoam -parallel: integrator verlet is not supported in parallel yet (its previous "
+                         "velocity does not migrate between ranks): use tvdRK3 or symplectic in system/sphSchemes");
+    if (decomposition_.numberOfSubdomains != mpi::size())
+        throw FatalError("sphFoam -parallel: the case is decomposed into " + std::to_string(decomposition_.numberOfSubdomains)
+                         + " subdomains but runs on " + std::to_string(mpi::size()) + " ranks (mpirun -np "
+                         + std::to_string(decomposition_.numberOfSubdomains) + ")");
+    decomposition_.box(rank_, lo_, hi_);
+    W_ = scene.interactionRadius() + scene.dx;
+    rebuild(owned);
+}
+
+std::string ParallelBackend::name() const
+{
+    return "parallel(" + std::to_string(mpi::size()) + " ranks)<" + local_->name() + ">";
+}
+
+bool ParallelBackend::inHalo(const dvec& x) const
+{
+    for (int a = 0; a < 3; ++a)
+    {
+        double gap = x[a] < lo_[a] ? lo_[a] - x[a] : (x[a] > hi_[a] ? x[a] - hi_[a] : 0.0);
+        if (scene_.periodic[a] && gap > 0)
+        {
+            // The nearest image of x across the seam.
+            const double L = scene_.upper[a] - scene_.lower[a];
+            const double xi = x[a] < lo_[a] ? x[a] + L : x[a] - L;
+            const double g2 = xi < lo_[a] ? lo_[a] - xi : (xi > hi_[a] ? xi - hi_[a] : 0.0);
+            gap = std::min(gap, g2);
+        }
+        if (gap >= W_) return false;
+    }
+    return true;
+}
+
+bool ParallelBackend::onBorder(const dvec& x) const
+{
+    for (int a = 0; a < 3; ++a)
+    {
+        // One box along a: no other rank there (periodic images of its own
+        // particles are the local back end's business).
+        if (decomposition_.n[a] == 1) continue;
+        const bool lowerShared = lo_[a] > scene_.lower[a] || scene_.periodic[a];
+        const bool upperShared = hi_[a] < scene_.upper[a] || scene_.periodic[a];
+        if ((lowerShared && x[a] - lo_[a] < W_) || (upperShared && hi_[a] - x[a] < W_)) return true;
+    }
+    return false;
+}
+
+void ParallelBackend::rebuild(const ParticleSet& owned)
+{
+    nOwned_ = owned.size();
+    // The border particles of every rank, gathered in rank order.
+    std::vector<char> mine;
+    std::vector<std::int64_t> borderIds;
+    for (std::size_t i = 0; i < owned.size(); ++i)
+        if (onBorder(owned.x[i]))
+        {
+            pack(owned, i, mine);
+            borderIds.push_back(owned.id[i]);
+        }
+    std::vector<int> counts;
+    const std::vector<char> all = mpi::allGather(mine, &counts);
+    std::size_t myBegin = 0;
+    for (int r = 0; r < rank_; ++r) myBegin += std::size_t(counts[std::size_t(r)]) / sizeof(WireParticle);
+    const std::size_t myEnd = myBegin + borderIds.size();
+
+    ParticleSet local = owned;
+    for (std::size_t i = 0; i < local.size(); ++i) local.patch[i] = ParticleSet::fluidPatch;
+    ghostSource_.clear();
+    std::vector<std::int64_t> ghostIds;
+    for (std::size_t k = 0; k < wireCount(all); ++k)
+    {
+        if (k >= myBegin && k < myEnd) continue;
+        const WireParticle w = unpack(all, k);
+        if (!inHalo(dvec(w.x[0], w.x[1], w.x[2]))) continue;
+        append(local, w, ParticleSet::ghostPatch);
+        ghostSource_.push_back(int(k));
+        ghostIds.push_back(w.id);
+    }
+    local_ = localFactory_(scene_, local, boundary_);
+
+    // Where the local back end keeps them (it sorts by cell on construction).
+    local_->download(scratch_);
+    std::unordered_map<std::int64_t, int> where;
+    where.reserve(scratch_.size());
+    for (std::size_t i = 0; i < scratch_.size(); ++i) where[scratch_.id[i]] = int(i);
+    borderLocal_.clear();
+    for (const auto id : borderIds) borderLocal_.push_back(where.at(id));
+    ghostLocal_.clear();
+    for (const auto id : ghostIds) ghostLocal_.push_back(where.at(id));
+    ghostsFresh_ = true;
+}
+
+void ParallelBackend::refreshGhosts()
+{
+    local_->download(scratch_);
+    std::vector<char> mine;
+    for (const int i : borderLocal_) pack(scratch_, std::size_t(i), mine);
+    const std::vector<char> all = mpi::allGather(mine);
+    for (std::size_t g = 0; g < ghostLocal_.size(); ++g)
+    {
+        const WireParticle w = unpack(all, std::size_t(ghostSource_[g]));
+        const std::size_t i = std::size_t(ghostLocal_[g]);
+        scratch_.x[i] = dvec(w.x[0], w.x[1], w.x[2]);
+        scratch_.U[i] = rvec(w.U[0], w.U[1], w.U[2]);
+        scratch_.rho[i] = w.rho;
+    }
+    local_->upload(scratch_);
+}
+
+StepLimits ParallelBackend::evaluate()
+{
+    if (!ghostsFresh_) refreshGhosts();
+    ghostsFresh_ = false;
+    StepLimits l = local_->evaluate();
+    l.maxAcc = mpi::allReduceMax(l.maxAcc);
+    l.maxMu = mpi::allReduceMax(l.maxMu);
+    l.maxSpeed = mpi::allReduceMax(l.maxSpeed);
+    l.pairs = mpi::allReduceSum(l.pairs);
+    return l;
+}
+
+void ParallelBackend::verletStep(double, bool)
+{
+    throw FatalError("ParallelBackend: verlet is not supported in parallel");
+}
+
+void ParallelBackend::download(ParticleSet& out)
+{
+    local_->download(scratch_);
+    out = ParticleSet(scratch_.name);
+    for (std::size_t i = 0; i < scratch_.size(); ++i)
+        if (scratch_.patch[i] != ParticleSet::ghostPatch)
+            out.push_back(scratch_.x[i], scratch_.U[i], scratch_.rho[i], scratch_.p[i], scratch_.mass[i],
+                          ParticleSet::fluidPatch, scratch_.id[i]);
+}
+
+std::size_t ParallelBackend::countOutside() const
+{
+    ParticleSet s;
+    local_->download(s);
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+    {
+        if (s.patch[i] == ParticleSet::ghostPatch) continue;
+        for (int a = 0; a < 3; ++a)
+            if (!scene_.periodic[a] && (s.x[i][a] < scene_.lower[a] || s.x[i][a] > scene_.upper[a])) { ++n; break; }
+    }
+    return n;
+}
+
+void ParallelBackend::beginStep()
+{
+    ParticleSet owned;
+    download(owned);
+    // Migration: every rank's emigrants to every rank; each keeps its own.
+    std::vector<char> leaving;
+    ParticleSet staying(owned.name);
+    for (std::size_t i = 0; i < owned.size(); ++i)
+    {
+        if (decomposition_.owner(owned.x[i]) == rank_)
+            staying.push_back(owned.x[i], owned.U[i], owned.rho[i], owned.p[i], owned.mass[i], owned.patch[i], owned.id[i]);
+        else
+            pack(owned, i, leaving);
+    }
+    const std::vector<char> all = mpi::allGather(leaving);
+    for (std::size_t k = 0; k < wireCount(all); ++k)
+    {
+        const WireParticle w = unpack(all, k);
+        if (decomposition_.owner(dvec(w.x[0], w.x[1], w.x[2])) == rank_) append(staying, w, ParticleSet::fluidPatch);
+    }
+    rebuild(staying);
+}
+} // namespace sphFoam

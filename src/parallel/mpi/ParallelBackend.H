@@ -1,0 +1,86 @@
+// A rank's share of a parallel run: a local back end (the CPU one) holding the
+// fluid particles this rank owns (Decomposition::owner) plus ghosts, copies of
+// the other ranks' particles within the halo width W of this rank's box, which
+// take part as neighbours only (ParticleSet::ghostPatch: their own rates and
+// limits are not used). The local back end works in the global domain's cell
+// grid, periodic images included, so a ghost needs no shift across a seam.
+//
+// Per step (beginStep): the owned particles that left the box migrate to their
+// new owners, the border particles (within W of a face shared with another box)
+// are gathered by every rank, each keeps those within W of its box as ghosts,
+// and the local back end is rebuilt from owned + ghosts. Before each later
+// force evaluation of the step (the RK3 and symplectic stages) the ghosts'
+// x, U, rho are refreshed from their owners, in the same order. The step
+// limits are reduced over the ranks, so every rank takes the same dt.
+//
+// W = interaction radius + dx: in one step no particle moves more than a small
+// fraction of h (CFL), so a particle outside the halo at the start of a step
+// cannot come within reach of an owned one before its end.
+//
+// Exchanges are all-gathers: simple and exact for a few ranks (the CPU runs
+// here); a neighbour-to-neighbour exchange is the next step for many ranks.
+// Verlet is refused (its previous velocity does not migrate yet).
+#pragma once
+
+#include "Decomposition.H"
+
+#include "ParticleSet.H"
+#include "solver/SphRun.H"
+
+#include <memory>
+#include <vector>
+
+namespace sphFoam
+{
+class ParallelBackend final : public Backend
+{
+public:
+    ParallelBackend(const SceneParameters& scene, const Decomposition& decomposition, const ParticleSet& owned,
+                    const ParticleSet& boundary, BackendFactory localFactory);
+
+    std::string name() const override;
+    StepLimits evaluate() override;
+    void saveState() override { local_->saveState(); }
+    void rk3Stage(double c, double dt) override { local_->rk3Stage(c, dt); }
+    void symplecticPredict(double dt) override { local_->symplecticPredict(dt); }
+    void symplecticCorrect(double dt) override { local_->symplecticCorrect(dt); }
+    void verletStep(double dt, bool euler) override;
+    void scaleVelocity(double factor) override { local_->scaleVelocity(factor); }
+    //- Nothing: the local back end is rebuilt (and so sorted by cell) every step.
+    void reorder() override {}
+    //- The owned particles only.
+    void download(ParticleSet& fluid) override;
+    //- Owned particles outside the domain, on this rank (no communication: the
+    //  time loop asks at wall-clock intervals, which differ between ranks).
+    std::size_t countOutside() const override;
+    //- Migrate, gather the ghosts, rebuild the local back end.
+    void beginStep() override;
+
+    std::size_t ownedCount() const { return nOwned_; }
+    std::size_t ghostCount() const { return ghostLocal_.size(); }
+
+private:
+    void rebuild(const ParticleSet& owned);
+    void refreshGhosts();
+    //- Does x lie within W of this rank's box (periodic axes by their nearest image)?
+    bool inHalo(const dvec& x) const;
+    //- Is owned x within W of a face this box shares with another box?
+    bool onBorder(const dvec& x) const;
+
+    SceneParameters scene_;
+    Decomposition decomposition_;
+    ParticleSet boundary_;
+    BackendFactory localFactory_;
+    int rank_ = 0;
+    dvec lo_, hi_;
+    double W_ = 0;
+
+    std::unique_ptr<Backend> local_;
+    std::size_t nOwned_ = 0;
+    std::vector<int> borderLocal_;   //!< local indices of this rank's border particles, in the gathered order
+    std::vector<int> ghostLocal_;    //!< local indices of the ghosts
+    std::vector<int> ghostSource_;   //!< their positions in the gathered border list
+    bool ghostsFresh_ = false;       //!< the ghosts are current (right after a rebuild)
+    ParticleSet scratch_;
+};
+} // namespace sphFoam

@@ -1,0 +1,49 @@
+#include "ParallelRun.H"
+
+#include "Mpi.H"
+#include "ParallelBackend.H"
+
+#include "BackendSelection.H"
+#include "argList/ArgList.H"
+#include "error/error.H"
+#include "solver/SphRun.H"
+
+#include <filesystem>
+#include <iostream>
+
+namespace sphFoam
+{
+int runParallel(const ArgList& args)
+{
+    const int rank = mpi::rank(), size = mpi::size();
+    const std::filesystem::path caseDir = args.caseDir();
+    const std::filesystem::path procDir = caseDir / processorDirName(rank);
+    const std::filesystem::path decompositionFile = procDir / "constant" / "decomposition";
+    if (!std::filesystem::exists(decompositionFile))
+        throw FatalError("sphFoam -parallel: no " + decompositionFile.string() + ": run decomposePar first");
+    const Decomposition decomposition = Decomposition::read(decompositionFile);
+    if (decomposition.numberOfSubdomains != size)
+        throw FatalError("sphFoam -parallel: " + caseDir.string() + " is decomposed into "
+                         + std::to_string(decomposition.numberOfSubdomains) + " subdomains, run on " + std::to_string(size)
+                         + " ranks: use mpirun -np " + std::to_string(decomposition.numberOfSubdomains));
+    const std::string requested = args.found("backend") ? args.option("backend") : "";
+    if (!requested.empty() && requested != "cpu" && requested != "auto")
+        throw FatalError("sphFoam -parallel: backend " + requested + " is not available in parallel runs yet (cpu only)");
+
+    const BackendFactory local = selectBackend("cpu");
+    const BackendFactory factory = [&](const SceneParameters& scene, const ParticleSet& fluid, const ParticleSet& boundary) {
+        auto b = std::make_unique<ParallelBackend>(scene, decomposition, fluid, boundary, local);
+        std::cout << "Parallel: " << size << " ranks; rank 0 owns " << b->ownedCount() << " fluid particles and "
+                  << b->ghostCount() << " ghosts (halo " << scene.interactionRadius() + scene.dx << " m)" << std::endl;
+        return std::unique_ptr<Backend>(std::move(b));
+    };
+    RunOptions options;
+    options.caseDir = procDir;
+    options.functionObjects = false;   // they sample one rank's particles: not yet in parallel
+    if (rank == 0)
+        std::cout << "sphFoam -parallel: " << size << " ranks, processor folders of " << caseDir.string()
+                  << " (function objects are off in parallel runs)\n" << std::endl;
+    runSph(args, factory, options);
+    return 0;
+}
+} // namespace sphFoam
