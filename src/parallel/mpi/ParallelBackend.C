@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <iostream>
 #include <unordered_map>
 
 namespace sphFoam
@@ -63,8 +64,15 @@ ParallelBackend::ParallelBackend(const SceneParameters& scene, const Decompositi
                          + " subdomains but runs on " + std::to_string(mpi::size()) + " ranks (mpirun -np "
                          + std::to_string(decomposition_.numberOfSubdomains) + ")");
     decomposition_.box(rank_, lo_, hi_);
-    W_ = scene.interactionRadius() + scene.dx;
+    skin_ = scene.dx;
+    W_ = scene.interactionRadius() + skin_;
     rebuild(owned);
+}
+
+ParallelBackend::~ParallelBackend()
+{
+    std::cout << "Parallel: halo rebuilt " << rebuilds_ << " times in " << steps_ << " steps (skin " << skin_ << " m)"
+              << std::endl;
 }
 
 std::string ParallelBackend::name() const
@@ -175,6 +183,8 @@ StepLimits ParallelBackend::evaluate()
     l.maxMu = mpi::allReduceMax(l.maxMu);
     l.maxSpeed = mpi::allReduceMax(l.maxSpeed);
     l.pairs = mpi::allReduceSum(l.pairs);
+    if (firstOfStep_) last_ = l;
+    firstOfStep_ = false;
     return l;
 }
 
@@ -209,6 +219,16 @@ std::size_t ParallelBackend::countOutside() const
 
 void ParallelBackend::beginStep()
 {
+    // The step just done moved every particle by at most (|v| + |a| dt) dt with
+    // the global maxima of its start; twice that, and the rates' growth within
+    // a step is covered too.
+    drift_ += 2 * (last_.maxSpeed + last_.maxAcc * dt_) * dt_;
+    firstOfStep_ = true;
+    ++steps_;
+    // The coming step: within the skin if it stays like the last one.
+    if (2 * (drift_ + 2 * (last_.maxSpeed + last_.maxAcc * dt_) * dt_) < skin_) return;
+    drift_ = 0;
+    ++rebuilds_;
     ParticleSet owned;
     download(owned);
     // Migration: every rank's emigrants to every rank; each keeps its own.

@@ -5,17 +5,20 @@
 // limits are not used). The local back end works in the global domain's cell
 // grid, periodic images included, so a ghost needs no shift across a seam.
 //
-// Per step (beginStep): the owned particles that left the box migrate to their
-// new owners, the border particles (within W of a face shared with another box)
-// are gathered by every rank, each keeps those within W of its box as ghosts,
-// and the local back end is rebuilt from owned + ghosts. Before each later
-// force evaluation of the step (the RK3 and symplectic stages) the ghosts'
-// x, U, rho are refreshed from their owners, in the same order. The step
-// limits are reduced over the ranks, so every rank takes the same dt.
+// Rebuild (beginStep, when due): the owned particles that left the box migrate
+// to their new owners, the border particles (within W of a face shared with
+// another box) are gathered by every rank, each keeps those within W of its
+// box as ghosts, and the local back end is rebuilt from owned + ghosts. Before
+// every later force evaluation the ghosts' x, U, rho are refreshed from their
+// owners, in the same order. The step limits are reduced over the ranks, so
+// every rank takes the same dt.
 //
-// W = interaction radius + dx: in one step no particle moves more than a small
-// fraction of h (CFL), so a particle outside the halo at the start of a step
-// cannot come within reach of an owned one before its end.
+// W = interaction radius R + a skin of dx. Between rebuilds an owned particle
+// may drift out of its box and a particle beyond the halo in, each by at most
+// d, the displacement bound summed over the steps since the rebuild,
+// (max|v| + max|a| dt) dt a step: every neighbour of an owned particle stays a
+// ghost while 2 d < skin. The rebuild comes when the next step could break
+// that (every ~50 steps in the channel), not every step.
 //
 // Exchanges are all-gathers: simple and exact for a few ranks (the CPU runs
 // here); a neighbour-to-neighbour exchange is the next step for many ranks.
@@ -37,12 +40,14 @@ class ParallelBackend final : public Backend
 public:
     ParallelBackend(const SceneParameters& scene, const Decomposition& decomposition, const ParticleSet& owned,
                     const ParticleSet& boundary, BackendFactory localFactory);
+    //- Logs how often the halo was rebuilt.
+    ~ParallelBackend() override;
 
     std::string name() const override;
     StepLimits evaluate() override;
     void saveState() override { local_->saveState(); }
-    void rk3Stage(double c, double dt) override { local_->rk3Stage(c, dt); }
-    void symplecticPredict(double dt) override { local_->symplecticPredict(dt); }
+    void rk3Stage(double c, double dt) override { dt_ = dt; local_->rk3Stage(c, dt); }
+    void symplecticPredict(double dt) override { dt_ = dt; local_->symplecticPredict(dt); }
     void symplecticCorrect(double dt) override { local_->symplecticCorrect(dt); }
     void verletStep(double dt, bool euler) override;
     void scaleVelocity(double factor) override { local_->scaleVelocity(factor); }
@@ -53,8 +58,10 @@ public:
     //- Owned particles outside the domain, on this rank (no communication: the
     //  time loop asks at wall-clock intervals, which differ between ranks).
     std::size_t countOutside() const override;
-    //- Migrate, gather the ghosts, rebuild the local back end.
+    //- When the drift bound nears the skin: migrate, gather the ghosts, rebuild
+    //  the local back end.
     void beginStep() override;
+    long rebuilds() const { return rebuilds_; }
 
     std::size_t ownedCount() const { return nOwned_; }
     std::size_t ghostCount() const { return ghostLocal_.size(); }
@@ -73,7 +80,12 @@ private:
     BackendFactory localFactory_;
     int rank_ = 0;
     dvec lo_, hi_;
-    double W_ = 0;
+    double W_ = 0, skin_ = 0;
+    double drift_ = 0;     //!< bound of any particle's displacement since the last rebuild
+    double dt_ = 0;        //!< of the last step
+    StepLimits last_;      //!< of the last step's first evaluation (global)
+    bool firstOfStep_ = true;
+    long rebuilds_ = 0, steps_ = 0;
 
     std::unique_ptr<Backend> local_;
     std::size_t nOwned_ = 0;
