@@ -85,43 +85,37 @@ int runSerial(const test::CaseRunner& c, const char* threads, const std::string&
     setenv("OMP_NUM_THREADS", "1", 1);
     return rc;
 }
+
+//- The serial runs on 1 and 2 threads and the 2-rank run of a tutorial to
+//  endTime (pre: the applications before sphFoam), compared at endTime.
+void serialAgainstTwoRanks(const std::string& tutorial, const std::string& name, const std::string& endTime,
+                           const std::vector<std::string>& pre, const std::string& serialArgs)
+{
+    test::CaseRunner serial(tutorial, name + "Serial");
+    test::CaseRunner serial2(tutorial, name + "Serial2");
+    test::CaseRunner parallel(tutorial, name);
+    for (const auto* c : {&serial, &serial2, &parallel})
+    {
+        c->setEntry("system/controlDict", "endTime", endTime);
+        c->setEntry("system/controlDict", "writeInterval", endTime);
+        for (const auto& app : pre) ASSERT_EQ(c->run(app), 0) << c->logTail(app);
+    }
+    ASSERT_EQ(runSerial(serial, "1", serialArgs), 0) << serial.logTail("sphFoam");
+    ASSERT_EQ(runSerial(serial2, "2", serialArgs), 0) << serial2.logTail("sphFoam");
+    ASSERT_EQ(parallel.run("decomposePar"), 0) << parallel.logTail("decomposePar");
+    ASSERT_EQ(parallel.runParallel("sphFoam", 2), 0) << parallel.logTail("sphFoam-parallel", 40);
+    ASSERT_EQ(parallel.run("reconstructPar"), 0) << parallel.logTail("reconstructPar");
+    expectSameRun(serial, serial2, parallel, endTime, name.c_str());
+}
 } // namespace
 
 TEST(ParallelRun, damBreakOnTwoRanksEqualsSerial)
 {
-    test::CaseRunner serial("damBreak/damBreak2D", "parallelDamBreakSerial");
-    test::CaseRunner serial2("damBreak/damBreak2D", "parallelDamBreakSerial2");
-    test::CaseRunner parallel("damBreak/damBreak2D", "parallelDamBreak");
-    for (const auto* c : {&serial, &serial2, &parallel})
-    {
-        c->setEntry("system/controlDict", "endTime", "0.1");
-        c->setEntry("system/controlDict", "writeInterval", "0.1");
-        ASSERT_EQ(c->run("blockParticles"), 0) << c->logTail("blockParticles");
-    }
-    ASSERT_EQ(runSerial(serial, "1", "-backend cpu"), 0) << serial.logTail("sphFoam");
-    ASSERT_EQ(runSerial(serial2, "2", "-backend cpu"), 0) << serial2.logTail("sphFoam");
-    ASSERT_EQ(parallel.run("decomposePar"), 0) << parallel.logTail("decomposePar");
-    ASSERT_EQ(parallel.runParallel("sphFoam", 2), 0) << parallel.logTail("sphFoam-parallel", 40);
-    ASSERT_EQ(parallel.run("reconstructPar"), 0) << parallel.logTail("reconstructPar");
-    expectSameRun(serial, serial2, parallel, "0.1", "dam break");
+    serialAgainstTwoRanks("damBreak/damBreak2D", "parallelDamBreak", "0.1", {"blockParticles"}, "-backend cpu");
 }
 
 TEST(ParallelRun, periodicChannelOnTwoRanksEqualsSerial)
 {
-    test::CaseRunner serial("openChannel/periodicChannel2D", "parallelChannelSerial");
-    test::CaseRunner serial2("openChannel/periodicChannel2D", "parallelChannelSerial2");
-    test::CaseRunner parallel("openChannel/periodicChannel2D", "parallelChannel");
-    for (const auto* c : {&serial, &serial2, &parallel})
-    {
-        c->setEntry("system/controlDict", "endTime", "1");
-        c->setEntry("system/controlDict", "writeInterval", "1");
-        ASSERT_EQ(c->run("channelDesign"), 0) << c->logTail("channelDesign");
-        ASSERT_EQ(c->run("blockParticles"), 0) << c->logTail("blockParticles");
-    }
-    ASSERT_EQ(runSerial(serial, "1", "-backend cpu -noFunctionObjects"), 0) << serial.logTail("sphFoam");
-    ASSERT_EQ(runSerial(serial2, "2", "-backend cpu -noFunctionObjects"), 0) << serial2.logTail("sphFoam");
-    ASSERT_EQ(parallel.run("decomposePar"), 0) << parallel.logTail("decomposePar");
-    ASSERT_EQ(parallel.runParallel("sphFoam", 2), 0) << parallel.logTail("sphFoam-parallel", 40);
-    ASSERT_EQ(parallel.run("reconstructPar"), 0) << parallel.logTail("reconstructPar");
-    expectSameRun(serial, serial2, parallel, "1", "periodic channel");
+    serialAgainstTwoRanks("openChannel/periodicChannel2D", "parallelChannel", "1", {"channelDesign", "blockParticles"},
+                          "-backend cpu -noFunctionObjects");
 }
