@@ -50,6 +50,8 @@ int size()
     return s;
 }
 
+void barrier() { MPI_Barrier(MPI_COMM_WORLD); }
+
 double allReduceMax(double v)
 {
     double r = v;

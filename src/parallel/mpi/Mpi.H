@@ -17,6 +17,7 @@ bool initialized();
 int rank();
 int size();
 
+void barrier();
 double allReduceMax(double v);
 unsigned long long allReduceSum(unsigned long long v);
 

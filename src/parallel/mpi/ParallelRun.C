@@ -2,6 +2,7 @@
 
 #include "Mpi.H"
 #include "ParallelBackend.H"
+#include "ParallelPvd.H"
 
 #include "BackendSelection.H"
 #include "argList/ArgList.H"
@@ -44,6 +45,13 @@ int runParallel(const ArgList& args)
         std::cout << "sphFoam -parallel: " << size << " ranks, processor folders of " << caseDir.string()
                   << " (function objects are off in parallel runs)\n" << std::endl;
     runSph(args, factory, options);
+    // Every processor's series is complete: one over all of them for ParaView.
+    mpi::barrier();
+    if (rank == 0 && !args.dryRun())
+    {
+        writeParallelPvd(caseDir, size);
+        std::cout << "ParaView: " << (caseDir / "VTK").string() << " (every processor a part of one series)" << std::endl;
+    }
     return 0;
 }
 } // namespace sphFoam
