@@ -121,6 +121,42 @@ protected:
     }
 };
 
+// Ghosts (a parallel run's copies of another rank's particles, ParallelBackend):
+// neighbours only on both back ends. Their rates are computed and not used, so
+// they stay out of the step limits and the pair count; download keeps the flag;
+// upload replaces x, U, rho as given.
+TEST_F(CudaVsCpu, ghostsAreNeighboursOnly)
+{
+    Scene c = damBreak2D();
+    std::size_t ghosts = 0;
+    for (std::size_t i = 0; i < c.fluid.size(); ++i)
+        if (c.fluid.x[i].x > 0.2) { c.fluid.patch[i] = ParticleSet::ghostPatch; ++ghosts; }
+    ASSERT_GT(ghosts, 100u);
+    expectAgreement(compare(c, 20));
+
+    auto gpu = makeCudaBackend(c.scene, c.fluid, c.boundary);
+    ParticleSet s;
+    gpu->download(s);
+    std::size_t flagged = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+        if (s.patch[i] == ParticleSet::ghostPatch)
+        {
+            ++flagged;
+            EXPECT_GT(s.x[i].x, 0.2) << "id " << s.id[i];
+            s.U[i] = rvec(10, 0, 0);   // a ghost at 10 m/s must not set max|v|
+        }
+        else
+            EXPECT_LE(s.x[i].x, 0.2) << "id " << s.id[i];
+    EXPECT_EQ(flagged, ghosts);
+    gpu->upload(s);
+    ParticleSet t;
+    gpu->download(t);
+    double dU = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) dU = std::max(dU, double(std::sqrt(magSqr(t.U[i] - s.U[i]))));
+    EXPECT_EQ(dU, 0.0) << "upload then download";
+    EXPECT_LT(gpu->evaluate().maxSpeed, 1.0);   // the owned column starts at rest
+}
+
 TEST_F(CudaVsCpu, damBreak2D) { expectAgreement(compare(damBreak2D(), 50)); }
 
 TEST_F(CudaVsCpu, damBreak2DSymplectic) { expectAgreement(compare(damBreak2D(), 50, "symplectic")); }

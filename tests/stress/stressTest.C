@@ -192,7 +192,7 @@ TEST(Stress, perturbedStartTank)
 
 TEST(Stress, millionStepsTinyTank)
 {
-    // 10^6 steps x scale of a 0.3 m tank at dx = 0.05 (36 particles), fixed dt.
+    // 10^6 steps x scale of the 1 m tank at dx = 0.05 (361 fluid particles), fixed dt 2e-4 s.
     test::CaseRunner c("validation/hydrostaticTank2D", "stress_tiny");
     c.setEntry("system/blockParticlesDict", "dx", "0.05");
     c.setEntry("system/blockParticlesDict", "dxc", "0.02");

@@ -1,6 +1,7 @@
 #include "CaseRunner.H"
 
 #include <cstdlib>
+#include <unistd.h>
 #include <deque>
 #include <fstream>
 #include <regex>
@@ -13,7 +14,9 @@ CaseRunner::CaseRunner(const std::string& tutorial, const std::string& scratchNa
 {
     namespace fs = std::filesystem;
     const fs::path src = fs::path(SPHFOAM_SOURCE_DIR) / "tutorials" / tutorial;
-    dir_ = fs::temp_directory_path() / ("sphFoam-validation-" + scratchName);
+    // The process id in the name: two test runs at once (a CI clone beside a
+    // long stress run) must not share, and so delete, each other's scratch case.
+    dir_ = fs::temp_directory_path() / ("sphFoam-validation-" + scratchName + "-" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     for (const char* sub : {"system", "constant"}) fs::copy(src / sub, dir_ / sub, fs::copy_options::recursive);

@@ -190,6 +190,7 @@ struct EvaluateArgs
     const int* cellStart;        //!< fluid cells (this evaluation)
     const int* sorted;           //!< fluid indices in cell order
     const dvec* x;               //!< by particle index
+    const std::int64_t* id;      //!< by particle index; < 0: a ghost (parallel runs)
     const real4* pos;            //!< by sorted position (cellRelative)
     const PackedPoint* points;   //!< by sorted position
     int nBoundary;
@@ -274,10 +275,15 @@ __global__ void __launch_bounds__(blockSize) evaluateKernel(const EvaluateArgs<P
 
         a.acc[i] = acc;
         a.drho[i] = rates.drho;
-        l.acc2 = magSqr(acc);
-        l.mu = rates.muMax;
-        l.speed2 = magSqr(A.v);
-        l.pairs = rates.pairs;
+        // A ghost lacks the neighbours beyond the halo: it must not limit the
+        // step (CpuBackend::finishParticle does the same).
+        if (a.id[i] >= 0)
+        {
+            l.acc2 = magSqr(acc);
+            l.mu = rates.muMax;
+            l.speed2 = magSqr(A.v);
+            l.pairs = rates.pairs;
+        }
     }
     // One atomic per warp and limit (no per-particle array, no second pass).
     warpMaxAtomic(&a.limits->acc2, __float_as_uint(float(l.acc2)));
@@ -436,7 +442,12 @@ public:
         U_.upload(fluid.U);
         rho_.upload(fluid.rho);
         mass_.upload(fluid.mass);
-        id_.upload(fluid.id);
+        // Ghosts (ParticleSet::ghostPatch, parallel runs) travel as id -(id + 1):
+        // the one per-particle flag the limits need, without an array of its own.
+        std::vector<std::int64_t> ids = fluid.id;
+        for (std::size_t i = 0; i < ids.size(); ++i)
+            if (fluid.patch[i] == ParticleSet::ghostPatch) ids[i] = -ids[i] - 1;
+        id_.upload(ids);
         const std::size_t n = std::size_t(n_);
         x0_.resize(n); v0_.resize(n); rho0_.resize(n);
         acc_.resize(n); drho_.resize(n); points_.resize(n); pos_.resize(n);
@@ -476,7 +487,7 @@ public:
 
         SPH_CUDA(cudaMemsetAsync(limits_.data(), 0, sizeof(LimitAccumulator)));
         const EvaluateArgs<Pair, Friction> a{n_, grid_, pair_, friction_, g_, ljRange2_, lj_.data(), reach_,
-                                             fluidRadius_, boundaryRadius_, cellStart_.data(), sorted_.data(), x_.data(), pos_.data(),
+                                             fluidRadius_, boundaryRadius_, cellStart_.data(), sorted_.data(), x_.data(), id_.data(), pos_.data(),
                                              points_.data(), nBoundary_, boundaryCellStart_.data(),
                                              boundaryPos_.data(), acc_.data(), drho_.data(), limits_.data()};
         evaluateKernel<Pair, Friction><<<blocks(n_), blockSize>>>(a);
@@ -544,6 +555,18 @@ public:
         mass_.download(out.mass);
         id_.download(out.id);
         out.patch.assign(std::size_t(n_), ParticleSet::fluidPatch);
+        for (std::size_t i = 0; i < out.id.size(); ++i)
+            if (out.id[i] < 0) { out.id[i] = -out.id[i] - 1; out.patch[i] = ParticleSet::ghostPatch; }
+    }
+
+    //- x, U, rho from the host, in download()'s order (a parallel run's ghost refresh).
+    void upload(const ParticleSet& in) override
+    {
+        if (in.size() != std::size_t(n_))
+            throw FatalError("cuda back end upload: " + std::to_string(in.size()) + " particles for " + std::to_string(n_));
+        x_.upload(in.x);
+        U_.upload(in.U);
+        rho_.upload(in.rho);
     }
 
     std::size_t countOutside() const override

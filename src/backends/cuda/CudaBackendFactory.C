@@ -7,6 +7,8 @@
 
 #include "error/error.H"
 
+#include "CudaCheck.H"
+
 #include <cuda_runtime.h>
 
 #include <algorithm>
@@ -27,6 +29,12 @@ bool contains(const std::vector<std::string>& v, const std::string& w)
     return std::find(v.begin(), v.end(), w) != v.end();
 }
 } // namespace
+
+void useCudaDevice(int index)
+{
+    const int n = cudaDeviceCount();
+    if (n > 0) SPH_CUDA(cudaSetDevice(index % n));
+}
 
 int cudaDeviceCount()
 {

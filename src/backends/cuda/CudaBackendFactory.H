@@ -24,6 +24,9 @@ struct BoundaryFrictionForce;
 //- Number of CUDA devices (0 when none, or the driver is missing).
 int cudaDeviceCount();
 
+//- Make device index % cudaDeviceCount() the current one (a parallel run: one GPU a rank).
+void useCudaDevice(int index);
+
 //- Name of device 0 ("NVIDIA H100 80GB HBM3"), "" when none.
 std::string cudaDeviceName();
 

@@ -21,6 +21,18 @@ bool cudaBackendBuilt()
 #endif
 }
 
+std::string bindRankToDevice(int localRank)
+{
+#if defined(SPHFOAM_HAVE_CUDA)
+    if (cudaDeviceCount() == 0) return "";
+    useCudaDevice(localRank);
+    return cudaDeviceName();
+#else
+    (void)localRank;
+    return "";
+#endif
+}
+
 void checkBackendName(const std::string& name)
 {
     const auto& valid = SceneParameters::backends();

@@ -17,6 +17,10 @@ namespace sphFoam
 //- True when this build has the CUDA back end.
 bool cudaBackendBuilt();
 
+//- A parallel run's rank local to its node: take GPU localRank % count as its
+//  device (nothing without CUDA or a device). Returns the device's name or "".
+std::string bindRankToDevice(int localRank);
+
 //- FatalError unless name is cpu, cuda or auto.
 void checkBackendName(const std::string& name);
 

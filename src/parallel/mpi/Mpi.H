@@ -16,6 +16,8 @@ bool initialized();
 
 int rank();
 int size();
+//- The rank among those on the same node (MPI_COMM_TYPE_SHARED).
+int localRank();
 
 void barrier();
 double allReduceMax(double v);

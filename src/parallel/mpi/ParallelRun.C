@@ -27,11 +27,13 @@ int runParallel(const ArgList& args)
         throw FatalError("sphFoam -parallel: " + caseDir.string() + " is decomposed into "
                          + std::to_string(decomposition.numberOfSubdomains) + " subdomains, run on " + std::to_string(size)
                          + " ranks: use mpirun -np " + std::to_string(decomposition.numberOfSubdomains));
+    // One GPU a rank (round robin over the node's devices) when the back end
+    // is cuda; the ghosts' exchange is host-staged (download, all-gather, upload).
+    const std::string device = bindRankToDevice(mpi::localRank());
+    if (rank == 0 && !device.empty())
+        std::cout << "sphFoam -parallel: each rank takes GPU (local rank % devices), rank 0: " << device << std::endl;
     const std::string requested = args.found("backend") ? args.option("backend") : "";
-    if (!requested.empty() && requested != "cpu" && requested != "auto")
-        throw FatalError("sphFoam -parallel: backend " + requested + " is not available in parallel runs yet (cpu only)");
-
-    const BackendFactory local = selectBackend("cpu");
+    const BackendFactory local = selectBackend(requested);
     const BackendFactory factory = [&](const SceneParameters& scene, const ParticleSet& fluid, const ParticleSet& boundary) {
         auto b = std::make_unique<ParallelBackend>(scene, decomposition, fluid, boundary, local);
         std::cout << "Parallel: " << size << " ranks; rank 0 owns " << b->ownedCount() << " fluid particles and "
