@@ -98,6 +98,7 @@ void serialAgainstTwoRanks(const std::string& tutorial, const std::string& name,
     {
         c->setEntry("system/controlDict", "endTime", endTime);
         c->setEntry("system/controlDict", "writeInterval", endTime);
+        c->setEntry("system/sphSchemes", "integrator", "tvdRK3");   // verlet is not offered in parallel yet
         for (const auto& app : pre) ASSERT_EQ(c->run(app), 0) << c->logTail(app);
     }
     ASSERT_EQ(runSerial(serial, "1", serialArgs), 0) << serial.logTail("sphFoam");

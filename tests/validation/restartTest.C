@@ -26,6 +26,9 @@ void smallDamBreak(const test::CaseRunner& c)
     c.setEntry("system/blockParticlesDict", "dx", "0.05");
     c.setEntry("system/blockParticlesDict", "dxc", "0.02");
     c.setEntry("constant/boundaryProperties", "    r0", "0.05");
+    // TVD-RK3: its whole state is in the time folder (Verlet's previous velocity
+    // is not, so a Verlet restart starts with an Euler step and is not bit for bit).
+    c.setEntry("system/sphSchemes", "integrator", "tvdRK3");
 }
 
 struct Threads

@@ -12,3 +12,6 @@ target_compile_options(sphFoamCuda PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:-O3 --expt
 # CMAKE_CUDA_ARCHITECTURES is overridden by CMake's own (sm_75 here).
 set(SPHFOAM_CUDA_ARCH 90 CACHE STRING "CUDA architectures of the CUDA back end")
 set_target_properties(sphFoamCuda PROPERTIES CUDA_ARCHITECTURES "${SPHFOAM_CUDA_ARCH}" CUDA_SEPARABLE_COMPILATION OFF CUDA_STANDARD 17 CUDA_STANDARD_REQUIRED ON)
+# Register cap of the force kernel (blocks of 128 an SM should hold; 0: none).
+set(SPHFOAM_CUDA_MIN_BLOCKS 0 CACHE STRING "__launch_bounds__ min blocks of the CUDA force kernel (0: no cap)")
+target_compile_definitions(sphFoamCuda PRIVATE SPHFOAM_CUDA_MIN_BLOCKS=${SPHFOAM_CUDA_MIN_BLOCKS})

@@ -65,6 +65,14 @@ namespace sphFoam
 namespace cudaKernels
 {
 constexpr int blockSize = 128;
+//- Blocks an SM should hold of the force kernel: caps its registers (65536 /
+//  (128 x minBlocks)) for occupancy. 0: no cap (56 registers, 56 % occupancy on
+//  sm_90). CMake SPHFOAM_CUDA_MIN_BLOCKS, for measuring the trade against spills.
+#if defined(SPHFOAM_CUDA_MIN_BLOCKS) && SPHFOAM_CUDA_MIN_BLOCKS > 0
+#define SPH_EVALUATE_BOUNDS __launch_bounds__(blockSize, SPHFOAM_CUDA_MIN_BLOCKS)
+#else
+#define SPH_EVALUATE_BOUNDS __launch_bounds__(blockSize)
+#endif
 inline unsigned blocks(int n) { return unsigned((n + blockSize - 1) / blockSize); }
 
 //- The fluid state an update rule changes (device pointers).
@@ -226,7 +234,7 @@ __device__ inline void warpMaxAtomic(unsigned* target, unsigned v)
 }
 
 template<class Pair, class Friction>
-__global__ void __launch_bounds__(blockSize) evaluateKernel(const EvaluateArgs<Pair, Friction> a)
+__global__ void SPH_EVALUATE_BOUNDS evaluateKernel(const EvaluateArgs<Pair, Friction> a)
 {
     const int k = int(blockIdx.x * blockDim.x + threadIdx.x);
     DeviceLimits l;
