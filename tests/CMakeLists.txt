@@ -46,7 +46,10 @@ add_dependencies(test_parallel blockParticles decomposePar reconstructPar)
 
 # CUDA back end against the CPU back end (label gpu: Alltest skips it without a GPU).
 if(SPHFOAM_HAVE_CUDA)
-  sphfoam_test_dir(gpu sphFoamBackends sphFoamCuda)
+  sphfoam_test_dir(gpu sphFoamBackends sphFoamCuda sphFoamIO)
+  target_sources(test_gpu PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation/CaseRunner.C
+                                  ${CMAKE_CURRENT_SOURCE_DIR}/validation/RunComparison.C)
+  add_dependencies(test_gpu sphFoam blockParticles decomposePar reconstructPar)
 endif()
 
 # The bad-input catalogue: every application refuses each class of bad input (exit 1).

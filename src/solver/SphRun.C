@@ -135,7 +135,16 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunO
                                 + ") is kept as a time folder; restart from it with a smaller CFL or deltaT.");
     };
     ParticleSet current;
+    // Time spent bringing the state to the host (checks, writes, function
+    // objects): reported apart from the stepping.
+    struct HostTimer
+    {
+        double& total;
+        double start = elapsedClockTime();
+        ~HostTimer() { total += elapsedClockTime() - start; }
+    };
     auto checkState = [&]() {
+        const HostTimer timer{summary.hostSeconds};
         backend->download(current);
         const std::string problem = guards.check(current, scene.rho0, scene.lower, scene.upper, scene.periodic.data(),
                                                  scene.dimension);
@@ -146,6 +155,7 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunO
     };
     auto write = [&]() {
         checkState();
+        const HostTimer timer{summary.hostSeconds};
         writeState(current, time.value(), time.timeIndex(), true);
     };
 
@@ -170,6 +180,7 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunO
             FunctionObjectContext{caseDir, start, scene.dimension, scene.lower, scene.upper, scene.periodic});
     ParticleSet sampled;
     auto runFunctions = [&]() {
+        const HostTimer timer{summary.hostSeconds};
         bool downloaded = false;
         for (auto& f : functions)
         {
@@ -185,6 +196,7 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunO
 
     const double logInterval = time.controlDict().getOrDefault<double>("logInterval", 5.0);
     const double loopStart = elapsedClockTime();
+    summary.hostSeconds = 0;   // the time loop's share only (not the start's function objects)
     double lastLog = loopStart;
     long lastLogStep = 0;
     std::cout << "Starting time loop\n" << std::endl;
@@ -237,6 +249,9 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunO
     summary.loopSeconds = elapsedClockTime() - loopStart;
     std::cout << "\nSteps " << summary.steps << ", pair interactions " << summary.pairs << " in "
               << summary.loopSeconds << " s: " << std::setprecision(4) << summary.gpips() << " GPIPS" << std::endl;
+    std::cout << "    of which output, guard checks and function objects " << std::setprecision(6) << summary.hostSeconds
+              << " s; stepping alone " << summary.loopSeconds - summary.hostSeconds << " s: " << std::setprecision(4)
+              << summary.steppingGpips() << " GPIPS" << std::endl;
     return summary;
 }
 } // namespace sphFoam

@@ -23,7 +23,16 @@ struct RunSummary
     long steps = 0;
     unsigned long long pairs = 0;   //!< pair interactions evaluated (within the support)
     double loopSeconds = 0;
+    //- Of loopSeconds: writes, run-time guard checks and function objects
+    //  (everything that brings the state to the host), the rest is stepping.
+    double hostSeconds = 0;
     double gpips() const { return loopSeconds > 0 ? double(pairs) / loopSeconds * 1e-9 : 0; }
+    //- Pair interactions per second of stepping alone (the back end's throughput).
+    double steppingGpips() const
+    {
+        const double s = loopSeconds - hostSeconds;
+        return s > 0 ? double(pairs) / s * 1e-9 : 0;
+    }
 };
 
 //- Where and how runSph runs: the case directory (a parallel rank's

@@ -10,10 +10,23 @@
 
 namespace sphFoam::test
 {
+namespace
+{
+//- The build's folders, or, for a test binary taken to another machine (the
+//  GPU machine's bundle), the environment's SPHFOAM_BIN_DIR / SPHFOAM_SOURCE_DIR.
+std::string fromEnvironment(const char* name, const char* built)
+{
+    const char* v = std::getenv(name);
+    return v && *v ? v : built;
+}
+std::string binDir() { return fromEnvironment("SPHFOAM_BIN_DIR", SPHFOAM_BIN_DIR); }
+std::string sourceDir() { return fromEnvironment("SPHFOAM_SOURCE_DIR", SPHFOAM_SOURCE_DIR); }
+} // namespace
+
 CaseRunner::CaseRunner(const std::string& tutorial, const std::string& scratchName)
 {
     namespace fs = std::filesystem;
-    const fs::path src = fs::path(SPHFOAM_SOURCE_DIR) / "tutorials" / tutorial;
+    const fs::path src = fs::path(sourceDir()) / "tutorials" / tutorial;
     // The process id in the name: two test runs at once (a CI clone beside a
     // long stress run) must not share, and so delete, each other's scratch case.
     dir_ = fs::temp_directory_path() / ("sphFoam-validation-" + scratchName + "-" + std::to_string(getpid()));
@@ -37,7 +50,7 @@ void CaseRunner::setEntry(const std::string& file, const std::string& keyword, c
 
 int CaseRunner::run(const std::string& app, const std::string& args) const
 {
-    const std::string cmd = std::string(SPHFOAM_BIN_DIR) + "/" + app + " -case '" + dir_.string() + "' " + args
+    const std::string cmd = binDir() + "/" + app + " -case '" + dir_.string() + "' " + args
                           + " > '" + (dir_ / ("log." + app)).string() + "' 2>&1";
     const int status = std::system(cmd.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -46,7 +59,7 @@ int CaseRunner::run(const std::string& app, const std::string& args) const
 int CaseRunner::runParallel(const std::string& app, int np, const std::string& args) const
 {
     const std::string cmd = "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(np) + " "
-                          + std::string(SPHFOAM_BIN_DIR) + "/" + app + " -parallel -case '" + dir_.string() + "' " + args
+                          + binDir() + "/" + app + " -parallel -case '" + dir_.string() + "' " + args
                           + " > '" + (dir_ / ("log." + app + "-parallel")).string() + "' 2>&1";
     const int status = std::system(cmd.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;

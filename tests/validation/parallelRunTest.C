@@ -11,73 +11,16 @@
 // the parallel run must stay within 4 times that spread (and 1e-4 dx, 1e-4
 // max|U| where the spread is smaller still).
 #include "CaseRunner.H"
-
-#include "dictionary/Dictionary.H"
-#include "timeFolders/TimeFolderReader.H"
+#include "RunComparison.H"
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cstdlib>
-#include <cmath>
-#include <unordered_map>
 
 using namespace sphFoam;
 
 namespace
 {
-struct Difference
-{
-    std::size_t serial = 0, parallel = 0, missing = 0;
-    double maxDx = 0;       //!< max |x_par - x_ser| (m)
-    double maxDU = 0;       //!< max |U_par - U_ser| (m/s)
-    double maxU = 0;        //!< max |U_ser|
-};
-
-Difference compare(const std::filesystem::path& serialCase, const std::filesystem::path& parallelCase,
-                   const std::string& time)
-{
-    const io::FieldSet s = io::readCloud(serialCase, time, "fluid");
-    const io::FieldSet p = io::readCloud(parallelCase, time, "fluid");
-    Difference d;
-    d.serial = s.positions.size();
-    d.parallel = p.positions.size();
-    std::unordered_map<long, std::size_t> byId;
-    const auto& sid = s.labels.at("id");
-    for (std::size_t i = 0; i < sid.size(); ++i) byId[long(sid[i])] = i;
-    const auto& pid = p.labels.at("id");
-    const auto& sU = s.vectors.at("U");
-    const auto& pU = p.vectors.at("U");
-    for (std::size_t k = 0; k < pid.size(); ++k)
-    {
-        const auto it = byId.find(long(pid[k]));
-        if (it == byId.end()) { ++d.missing; continue; }
-        const std::size_t i = it->second;
-        d.maxDx = std::max(d.maxDx, std::sqrt(magSqr(p.positions[k] - s.positions[i])));
-        d.maxDU = std::max(d.maxDU, std::sqrt(magSqr(pU[k] - sU[i])));
-    }
-    for (const auto& u : sU) d.maxU = std::max(d.maxU, std::sqrt(magSqr(u)));
-    return d;
-}
-
-//- serial (1 thread), serial2 (2 threads), parallel (2 ranks) at the same time.
-void expectSameRun(const test::CaseRunner& serial, const test::CaseRunner& serial2, const test::CaseRunner& parallel,
-                   const std::string& time, const char* what)
-{
-    const double dx = Dictionary::read(serial.dir() / "constant/domain").get<double>("dx");
-    const Difference spread = compare(serial.dir(), serial2.dir(), time);
-    const Difference d = compare(serial.dir(), parallel.dir(), time);
-    const double dxBound = std::max(4 * spread.maxDx / dx, 1e-4), dUBound = std::max(4 * spread.maxDU / d.maxU, 1e-4);
-    std::cout << "[ figures ] " << what << " at t = " << time << ": " << d.parallel << " particles (serial " << d.serial
-              << "); 2 ranks against serial: max |dx| = " << d.maxDx / dx << " dx, max |dU| = " << d.maxDU / d.maxU
-              << " of max |U| (" << d.maxU << " m/s); serial on 2 threads against 1: " << spread.maxDx / dx << " dx, "
-              << spread.maxDU / d.maxU << std::endl;
-    EXPECT_EQ(d.parallel, d.serial);
-    EXPECT_EQ(d.missing, 0u);
-    EXPECT_LE(d.maxDx / dx, dxBound);
-    EXPECT_LE(d.maxDU / d.maxU, dUBound);
-}
-
 int runSerial(const test::CaseRunner& c, const char* threads, const std::string& args)
 {
     setenv("OMP_NUM_THREADS", threads, 1);
@@ -106,7 +49,8 @@ void serialAgainstTwoRanks(const std::string& tutorial, const std::string& name,
     ASSERT_EQ(parallel.run("decomposePar"), 0) << parallel.logTail("decomposePar");
     ASSERT_EQ(parallel.runParallel("sphFoam", 2), 0) << parallel.logTail("sphFoam-parallel", 40);
     ASSERT_EQ(parallel.run("reconstructPar"), 0) << parallel.logTail("reconstructPar");
-    expectSameRun(serial, serial2, parallel, endTime, name.c_str());
+    test::expectSameRun(serial.dir(), serial2.dir(), parallel.dir(), endTime, name, "2 ranks against serial",
+                        "serial on 2 threads against 1");
 }
 } // namespace
 

@@ -22,7 +22,12 @@ namespace sphFoam
 //  In double builds std::exp keeps the reference exact.
 SPH_HD real expNegative(real x)
 {
-#if defined(__CUDA_ARCH__)
+#if defined(__CUDA_ARCH__) && !defined(SPHFOAM_DOUBLE)
+    // The SFU's exp2 (ex2.approx) after one multiply: 2 instructions against
+    // expf's ~10; relative error < 1e-6 for x in [-9, 0] (the Gaussian's
+    // range), the order of the float sums' rounding (gpu tests).
+    return __expf(x);
+#elif defined(__CUDA_ARCH__)
     return exp(x);
 #elif defined(SPHFOAM_DOUBLE)
     return std::exp(x);
@@ -45,6 +50,18 @@ SPH_HD real expNegative(real x)
     float scale;
     std::memcpy(&scale, &bits, sizeof scale);
     return p * scale;
+#endif
+}
+
+//- 1/x for the pair loop's one division. On the GPU in float, the SFU's
+//  reciprocal (2 ulp) instead of the IEEE division's ~10-instruction sequence
+//  with its slow-path branch; exact elsewhere. x > 0 and normal here.
+SPH_HD real reciprocal(real x)
+{
+#if defined(__CUDA_ARCH__) && !defined(SPHFOAM_DOUBLE)
+    return __fdividef(1.0f, x);
+#else
+    return real(1) / x;
 #endif
 }
 

@@ -14,6 +14,7 @@
 #pragma once
 
 #include "primitives/Vec3.H"
+#include "sph/math/fastMath.H"
 
 namespace sphFoam
 {
@@ -60,7 +61,7 @@ struct FluidPair
         t.vr = dot(A.v - B.v, r);
         const real r2eta = r2 + viscosity.eta2;
         const real rhoSum = A.rho + B.rho;
-        const real inv = real(1) / (r2eta * rhoSum);
+        const real inv = reciprocal(r2eta * rhoSum);
         const real invR2eta = inv * rhoSum;
         const real mu = viscosity.muFromInverse(t.vr, invR2eta);
         const real Pi = viscosity.PiFromMu(mu, A.c + B.c, inv * r2eta);
