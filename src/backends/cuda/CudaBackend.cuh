@@ -18,16 +18,17 @@
 //   cellStarts    begin of each cell in the sorted order
 //   gatherPoints  pos and points in cell order (k = sorted position)
 //   evaluate      one thread per sorted position k: the rows of cells around it
-//                 (forEachTrimmedRow over cells of R/2: x-rows merged and cut
-//                 to the support sphere, 2.6 x fewer candidates in 3-D than
-//                 3 x 3 x 3 cells of R) read pos/points
-//                 contiguously; the pair vector is rebuilt in float from the
-//                 cell-relative positions and small integer cell offsets;
-//                 FluidPair::operator() (gather: no atomics), then gravity,
-//                 Lennard-Jones and friction over the boundary rows, as
-//                 CpuBackend::finishParticle; acc and drho by particle index;
-//                 the step limits reduced warp by warp into one accumulator
-//                 (atomics), which the host copies back (24 bytes).
+//                 (RowCursor over cells of R/2: x-rows merged and cut to the
+//                 support sphere, 2.6 x fewer candidates in 3-D than 3 x 3 x 3
+//                 cells of R) read pos/points contiguously; the pair vector is
+//                 rebuilt in float from the cell-relative positions and small
+//                 integer cell offsets; the warp scans candidates in step and
+//                 queues each lane's neighbours in shared memory, then runs
+//                 FluidPair::operator() over the queues (gather: no atomics,
+//                 the lanes busy); then gravity, Lennard-Jones and friction over
+//                 the boundary rows, as CpuBackend::finishParticle; acc and drho
+//                 by particle index; the step limits reduced warp by warp into
+//                 one accumulator (atomics), which the host copies back (24 bytes).
 // The update rules (sph/integrators/ParticleUpdates.H) run one thread per
 // particle, then wrap periodic positions and move x0 by the same offset.
 // reorder() (every reorderInterval steps) permutes the state into cell order,
@@ -41,7 +42,7 @@
 #include "solver/SceneParameters.H"
 
 #include "CellList.H"
-#include "TrimmedRows.H"
+#include "RowCursor.cuh"
 #include "error/error.H"
 #include "ParticleSet.H"
 
@@ -192,9 +193,10 @@ struct EvaluateArgs
     rvec g;
     real ljRange2;
     const LennardJonesMonaghan1994* lj;
+    RowGrid rows;                //!< the grid for the row cursor (float)
     int reach;                   //!< cells the search radius spans (cells of R / reach)
-    double fluidRadius;          //!< trimming radius of the fluid rows (the support, + 1e-6)
-    double boundaryRadius;       //!< of the boundary rows (Lennard-Jones and friction ranges)
+    float fluidRadius;           //!< trimming radius of the fluid rows (the support, + radiusMargin)
+    float boundaryRadius;        //!< of the boundary rows (Lennard-Jones and friction ranges)
     const int* cellStart;        //!< fluid cells (this evaluation)
     const int* sorted;           //!< fluid indices in cell order
     const dvec* x;               //!< by particle index
@@ -209,75 +211,101 @@ struct EvaluateArgs
     LimitAccumulator* limits;
 };
 
-//- Pair vector x_A - x_B from cell-relative positions: B in a row dy, dz cells
-//  away, along x cxB + xWrap - cxA cells away (NeighbourRow).
-struct RowOffset
-{
-    real oy, oz;       //!< dy cs_y, dz cs_z
-    int xWrapMinusA;   //!< xWrap - cxA
-    real csx;
-    SPH_HD rvec pairVector(const real4& A, const real4& B, int cxB) const
-    {
-        return rvec(A.x - B.x - real(cxB + xWrapMinusA) * csx, A.y - B.y - oy, A.z - B.z - oz);
-    }
-};
-
-SPH_HD RowOffset rowOffset(const CellGrid& g, const NeighbourRow& row, int cxA)
-{
-    return RowOffset{real(row.dy * g.cs_[1]), real(row.dz * g.cs_[2]), row.xWrap - cxA, real(g.cs_[0])};
-}
-
 __device__ inline void warpMaxAtomic(unsigned* target, unsigned v)
 {
     for (int o = 16; o > 0; o >>= 1) v = max(v, __shfl_xor_sync(0xffffffffu, v, o));
     if ((threadIdx.x & 31) == 0 && v) atomicMax(target, v);
 }
 
+//- A lane's neighbours found and not yet evaluated: the pair vector and B's
+//  sorted position, in shared memory, lane-major (conflict-free).
+struct QueuedPair
+{
+    real x, y, z;
+    int m;
+};
+constexpr int queueLength = sizeof(real) == 4 ? 16 : 8;   // 32 KB a block of 128 either way
+
+//- One thread per sorted position k; the warp scans its lanes' candidates in
+//  step and evaluates their neighbours in step. A lane's candidates are ~2.6 x
+//  its neighbours (trimmed rows), so a pair body run per candidate as it is
+//  found (the first version) left ~40 % of the lanes idle through it. Here each
+//  scan step tests one candidate a lane and queues a neighbour; when a lane's
+//  queue is full, or every lane is done, the warp runs the pair body over the
+//  queues with all lanes busy but at the queues' uneven ends. Each lane still
+//  sums its neighbours in the visit's order: the result is that of the simple
+//  loop. Lanes past n take part in the warp's votes with nothing to do.
 template<class Pair, class Friction>
 __global__ void SPH_EVALUATE_BOUNDS evaluateKernel(const EvaluateArgs<Pair, Friction> a)
 {
+    __shared__ QueuedPair queue[queueLength][blockSize];
+    const unsigned full = 0xffffffffu;
+    const int tid = int(threadIdx.x);
     const int k = int(blockIdx.x * blockDim.x + threadIdx.x);
-    DeviceLimits l;
-    if (k < a.n)
+    const bool mine = k < a.n;
+    const int i = mine ? a.sorted[k] : 0;
+    int c[3] = {0, 0, 0};
+    real4 pa{};
+    FluidPoint A{};
+    if (mine)
     {
-        const int i = a.sorted[k];
-        int c[3];
         a.grid.cellCoords(a.x[i], c);
-        const real4 pa = a.pos[k];
-        const double lA[3] = {double(pa.x), double(pa.y), double(pa.z)};
-        const FluidPoint A = a.points[k].unpack();
-        const real support2 = a.pair.kernel.support2();
+        pa = a.pos[k];
+        A = a.points[k].unpack();
+    }
+    const float lA[3] = {float(pa.x), float(pa.y), float(pa.z)};
+    const real support2 = a.pair.kernel.support2();
 
-        FluidRates rates;
-        forEachTrimmedRow(a.grid, a.cellStart, c, lA, a.fluidRadius, a.reach, [&](const NeighbourRow& row) {
-            const RowOffset o = rowOffset(a.grid, row, c[0]);
-            for (int m = row.begin; m < row.end; ++m)
+    FluidRates rates;
+    RowCursor cur;
+    bool more = mine && cur.start(a.rows, a.cellStart, c, lA, a.fluidRadius, a.reach);
+    int queued = 0;
+    for (;;)
+    {
+        const bool anyMore = __any_sync(full, more);
+        if (more)
+        {
+            const int m = cur.m;
+            const real4 pb = a.pos[m];
+            const rvec r = cur.off.pairVector(pa, pb, tagOf(pb));
+            if (magSqr(r) < support2 && m != k) queue[queued++][tid] = QueuedPair{r.x, r.y, r.z, m};
+            if (++cur.m == cur.end) more = cur.next(a.rows, a.cellStart);
+        }
+        if (anyMore && !__any_sync(full, queued == queueLength)) continue;
+        const int longest = __reduce_max_sync(full, unsigned(queued));
+        for (int j = 0; j < longest; ++j)
+            if (j < queued)
             {
-                const real4 pb = a.pos[m];
-                const rvec r = o.pairVector(pa, pb, tagOf(pb));
-                const real r2 = magSqr(r);
-                if (r2 < support2 && m != k) a.pair(A, a.points[m].unpack(), r, r2, rates);
+                const QueuedPair q = queue[j][tid];
+                const rvec r(q.x, q.y, q.z);
+                a.pair(A, a.points[q.m].unpack(), r, magSqr(r), rates);
             }
-        });
+        queued = 0;
+        if (!anyMore) break;
+    }
 
+    DeviceLimits l;
+    if (mine)
+    {
         // Gravity and the boundary (CpuBackend::finishParticle).
         rvec acc = rates.acc + a.g;
         unsigned touched = 0;   // friction patches this particle interacts with
-        if (a.nBoundary > 0)
-            forEachTrimmedRow(a.grid, a.boundaryCellStart, c, lA, a.boundaryRadius, a.reach, [&](const NeighbourRow& row) {
-                const RowOffset o = rowOffset(a.grid, row, c[0]);
-                for (int j = row.begin; j < row.end; ++j)
+        RowCursor bc;
+        if (a.nBoundary > 0 && bc.start(a.rows, a.boundaryCellStart, c, lA, a.boundaryRadius, a.reach))
+            do
+            {
+                for (int j = bc.m; j < bc.end; ++j)
                 {
                     const real4 pb = a.boundaryPos[j];
                     const int tag = tagOf(pb);
-                    const rvec r = o.pairVector(pa, pb, tag >> 5);
+                    const rvec r = bc.off.pairVector(pa, pb, tag >> 5);
                     const real r2 = magSqr(r);
                     const int patch = tag & 31;
                     if (r2 < a.ljRange2) acc += a.lj[patch].factor(r2) * r;
                     if constexpr (Friction::enabled)
                         if (a.friction.touches(patch, r2)) touched |= 1u << patch;
                 }
-            });
+            } while (bc.next(a.rows, a.boundaryCellStart));
         if constexpr (Friction::enabled)
             if (touched) acc += a.friction.acceleration(A.v, touched);
 
@@ -403,7 +431,7 @@ public:
             if (scene.periodic[ax] && std::floor((scene.upper[ax] - scene.lower[ax]) / (R / reach_) * (1 - 1e-12)) < 2 * reach_ + 1)
                 reach_ = 1;
         grid_ = CellGrid(scene.lower, scene.upper, R / reach_, scene.dimension, scene.periodic);
-        fluidRadius_ = std::sqrt(double(pair_.kernel.support2())) * (1 + 1e-6);
+        fluidRadius_ = std::sqrt(double(pair_.kernel.support2())) * (1 + cudaKernels::radiusMargin);
         nCells_ = grid_.nCells();
         keyBits_ = cudaPrimitives::keyBits(nCells_);
 
@@ -416,7 +444,7 @@ public:
         double boundary2 = double(ljRange2_);
         if constexpr (Friction::enabled)
             for (int p = 0; p < Friction::maxPatches; ++p) boundary2 = std::max(boundary2, double(friction_.range2[p]));
-        boundaryRadius_ = std::sqrt(boundary2) * (1 + 1e-6);
+        boundaryRadius_ = std::sqrt(boundary2) * (1 + cudaKernels::radiusMargin);
         lj_.upload(lj);
 
         // Static boundary: into its cell order once (the visit then needs no indirection).
@@ -494,8 +522,8 @@ public:
         SPH_CUDA_LAUNCHED("gatherPointsKernel");
 
         SPH_CUDA(cudaMemsetAsync(limits_.data(), 0, sizeof(LimitAccumulator)));
-        const EvaluateArgs<Pair, Friction> a{n_, grid_, pair_, friction_, g_, ljRange2_, lj_.data(), reach_,
-                                             fluidRadius_, boundaryRadius_, cellStart_.data(), sorted_.data(), x_.data(), id_.data(), pos_.data(),
+        const EvaluateArgs<Pair, Friction> a{n_, grid_, pair_, friction_, g_, ljRange2_, lj_.data(), RowGrid(grid_), reach_,
+                                             float(fluidRadius_), float(boundaryRadius_), cellStart_.data(), sorted_.data(), x_.data(), id_.data(), pos_.data(),
                                              points_.data(), nBoundary_, boundaryCellStart_.data(),
                                              boundaryPos_.data(), acc_.data(), drho_.data(), limits_.data()};
         evaluateKernel<Pair, Friction><<<blocks(n_), blockSize>>>(a);
