@@ -20,8 +20,21 @@ public:
     //- e.g. "cpu<2D,gaussian,artificial,none,noFriction>"
     virtual std::string name() const = 0;
 
-    //- Rates (a, drho) at the current state and the step limits.
+    //- Rates (a, drho) at the current state and the step limits. Its pair
+    //  count may include evaluateRates() calls before it (a back end's choice).
     virtual StepLimits evaluate() = 0;
+    //- Rates only, where nobody reads the step limits (the later evaluations
+    //  of a step): a back end may then skip bringing them to the host (the
+    //  CUDA back end's one synchronisation per evaluation). Their pairs are
+    //  counted in a later evaluate() or takeUnreportedPairs().
+    virtual void evaluateRates() { unreportedPairs_ += evaluate().pairs; }
+    //- Pair interactions counted but not yet reported (and forget them).
+    virtual unsigned long long takeUnreportedPairs()
+    {
+        const unsigned long long p = unreportedPairs_;
+        unreportedPairs_ = 0;
+        return p;
+    }
     //- y0 <- y.
     virtual void saveState() = 0;
     //- TVD-RK3 stage y <- (1 - c) y0 + c (y + dt F).
@@ -47,5 +60,8 @@ public:
     virtual void beginStep() {}
     //- Fluid particles outside the domain (non-periodic axes).
     virtual std::size_t countOutside() const = 0;
+
+protected:
+    unsigned long long unreportedPairs_ = 0;
 };
 } // namespace sphFoam

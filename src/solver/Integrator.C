@@ -18,9 +18,9 @@ StepLimits TvdRK3Integrator::advance(Backend& b, const ChooseDt& chooseDt)
     StepLimits limits = b.evaluate();
     const double dt = chooseDt(limits);
     b.rk3Stage(1.0, dt);
-    limits.pairs += b.evaluate().pairs;
+    b.evaluateRates();
     b.rk3Stage(0.25, dt);
-    limits.pairs += b.evaluate().pairs;
+    b.evaluateRates();
     b.rk3Stage(2.0 / 3.0, dt);
     return limits;
 }
@@ -31,7 +31,7 @@ StepLimits SymplecticIntegrator::advance(Backend& b, const ChooseDt& chooseDt)
     StepLimits limits = b.evaluate();
     const double dt = chooseDt(limits);
     b.symplecticPredict(dt);
-    limits.pairs += b.evaluate().pairs;
+    b.evaluateRates();
     b.symplecticCorrect(dt);
     return limits;
 }

@@ -26,8 +26,9 @@ public:
     virtual const char* name() const = 0;
     virtual int evaluationsPerStep() const = 0;
 
-    //- One step; returns the limits evaluated at its start (with the pairs of
-    //  all its evaluations summed).
+    //- One step; returns the limits evaluated at its start. Its later
+    //  evaluations are Backend::evaluateRates(): their pairs are counted by
+    //  the back end (a later evaluate() or takeUnreportedPairs()).
     virtual StepLimits advance(Backend& backend, const ChooseDt& chooseDt) = 0;
 
     //- By name: tvdRK3, symplectic, verlet (an unknown name lists the valid ones).

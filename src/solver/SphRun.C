@@ -246,6 +246,7 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunO
         if (stop || signalled) break;
     }
 
+    summary.pairs += backend->takeUnreportedPairs();
     summary.loopSeconds = elapsedClockTime() - loopStart;
     std::cout << "\nSteps " << summary.steps << ", pair interactions " << summary.pairs << " in "
               << summary.loopSeconds << " s: " << std::setprecision(4) << summary.gpips() << " GPIPS" << std::endl;

@@ -54,6 +54,7 @@
 #include "sph/viscosity/MonaghanArtificial.H"
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <iostream>
@@ -492,6 +493,7 @@ public:
                       "the work arrays double as the sort's and the permutation's scratch");
         cellStart_.resize(std::size_t(nCells_) + 1);
         limits_.resize(1);
+        SPH_CUDA(cudaMemset(limits_.data(), 0, limits_.bytes()));
         // Defined start-of-step state and rates (as the CPU's value-initialised vectors).
         SPH_CUDA(cudaMemset(x0_.data(), 0, x0_.bytes()));
         SPH_CUDA(cudaMemset(v0_.data(), 0, v0_.bytes()));
@@ -512,8 +514,34 @@ public:
 
     StepLimits evaluate() override
     {
-        using namespace cudaKernels;
         if (n_ == 0) return StepLimits();
+        launchEvaluation();
+        const cudaKernels::LimitAccumulator l = readLimits();
+        const auto asFloat = [](unsigned bits) { float f; std::memcpy(&f, &bits, sizeof f); return double(f); };
+        StepLimits limits;
+        limits.maxAcc = std::sqrt(asFloat(l.acc2));
+        limits.maxMu = asFloat(l.mu);
+        limits.maxSpeed = std::sqrt(asFloat(l.speed2));
+        limits.pairs = reportPairs(l);
+        return limits;
+    }
+
+    //- No copy back, no synchronisation: the host goes on queueing the next
+    //  stage while the device works (the pairs wait on the device's counter).
+    void evaluateRates() override
+    {
+        if (n_ > 0) launchEvaluation();
+    }
+
+    unsigned long long takeUnreportedPairs() override
+    {
+        return n_ > 0 ? reportPairs(readLimits()) : 0;
+    }
+
+private:
+    void launchEvaluation()
+    {
+        using namespace cudaKernels;
         cellKeyKernel<<<blocks(n_), blockSize>>>(n_, grid_, x_.data(), key_.data(), indexScratch());
         SPH_CUDA_LAUNCHED("cellKeyKernel");
         sortByCell();
@@ -521,24 +549,32 @@ public:
                                                       rho_.data(), mass_.data(), pos_.data(), points_.data());
         SPH_CUDA_LAUNCHED("gatherPointsKernel");
 
-        SPH_CUDA(cudaMemsetAsync(limits_.data(), 0, sizeof(LimitAccumulator)));
+        // The maxima start again; the pair counter runs on (reportPairs).
+        SPH_CUDA(cudaMemsetAsync(limits_.data(), 0, offsetof(LimitAccumulator, pairs)));
         const EvaluateArgs<Pair, Friction> a{n_, grid_, pair_, friction_, g_, ljRange2_, lj_.data(), RowGrid(grid_), reach_,
                                              float(fluidRadius_), float(boundaryRadius_), cellStart_.data(), sorted_.data(), x_.data(), id_.data(), pos_.data(),
                                              points_.data(), nBoundary_, boundaryCellStart_.data(),
                                              boundaryPos_.data(), acc_.data(), drho_.data(), limits_.data()};
         evaluateKernel<Pair, Friction><<<blocks(n_), blockSize>>>(a);
         SPH_CUDA_LAUNCHED("evaluateKernel");
-
-        LimitAccumulator l;
-        SPH_CUDA(cudaMemcpy(&l, limits_.data(), sizeof l, cudaMemcpyDeviceToHost));
-        const auto asFloat = [](unsigned bits) { float f; std::memcpy(&f, &bits, sizeof f); return double(f); };
-        StepLimits limits;
-        limits.maxAcc = std::sqrt(asFloat(l.acc2));
-        limits.maxMu = asFloat(l.mu);
-        limits.maxSpeed = std::sqrt(asFloat(l.speed2));
-        limits.pairs = l.pairs;
-        return limits;
     }
+
+    cudaKernels::LimitAccumulator readLimits() const
+    {
+        cudaKernels::LimitAccumulator l;
+        SPH_CUDA(cudaMemcpy(&l, limits_.data(), sizeof l, cudaMemcpyDeviceToHost));
+        return l;
+    }
+
+    //- Pairs counted on the device since the last report.
+    unsigned long long reportPairs(const cudaKernels::LimitAccumulator& l)
+    {
+        const unsigned long long p = l.pairs - reportedPairs_;
+        reportedPairs_ = l.pairs;
+        return p;
+    }
+
+public:
 
     void saveState() override
     {
@@ -680,6 +716,7 @@ private:
     DeviceArray<cudaKernels::PackedPoint> points_;    //!< cell order, rebuilt each evaluation
     DeviceArray<int> key_, sorted_, cellStart_;
     DeviceArray<cudaKernels::LimitAccumulator> limits_;
+    unsigned long long reportedPairs_ = 0;   //!< the device's pair counter at the last report
     DeviceArray<unsigned char> cubTemp_;
     mutable std::vector<dvec> hostX_;
 };
