@@ -2,14 +2,14 @@
 // SPH_HD), looped on the GPU. Included by the CudaBackend*.cu files only.
 //
 // Device data, structure of arrays, fluid by particle index:
-//   x, x0 (double3 as dvec), U, v0, acc (rvec), rho, rho0, mass, drho (real),
-//   id (int64), cell keys and the sorted order (int); two work arrays rebuilt in
+//   x (double3 as dvec), d0 = x0 - x, U, v0, acc (rvec), rho, rho0, mass, drho
+//   (real), id (int64), the sorted order (int); two work arrays rebuilt in
 //   cell order at every evaluation: pos (real4: the position relative to its
 //   cell's corner, and the cell's x coordinate) and points (two real4: what a
 //   neighbour's pair term reads). Between evaluations the work arrays double as
-//   the sort's alternate buffers and the reorder's scratch, so 164 bytes a fluid
-//   particle (float build) is all. The static boundary is packed once, in its cell
-//   order, as pos (w = cx*32 + patch), with its cell starts.
+//   the sort's keys, indices and alternate buffers and the reorder's scratch,
+//   so 148 bytes a fluid particle (float build) is all. The static boundary is
+//   packed once, in its cell order, as pos (w = cx*32 + patch), with its cell starts.
 //
 // One force evaluation (5 launches + CUB's sort):
 //   cellKey       cell key (CellGrid::cellIndex) and index of every particle
@@ -83,7 +83,7 @@ struct FluidState
     dvec* x;
     rvec* U;
     real* rho;
-    dvec* x0;
+    rvec* d0;   //!< x0 - x: the start-of-step (Verlet: previous) position as an offset
     rvec* v0;
     real* rho0;
     const rvec* acc;
@@ -220,7 +220,7 @@ __device__ inline void warpMaxAtomic(unsigned* target, unsigned v)
 
 //- A lane's neighbours found and not yet evaluated: the pair vector and B's
 //  sorted position, in shared memory, lane-major (conflict-free).
-struct QueuedPair
+struct alignas(sizeof(real) * 4) QueuedPair   // one vector store / load
 {
     real x, y, z;
     int m;
@@ -331,43 +331,48 @@ __global__ void SPH_EVALUATE_BOUNDS evaluateKernel(const EvaluateArgs<Pair, Fric
     if ((threadIdx.x & 31) == 0 && pairs) atomicAdd(&a.limits->pairs, pairs);
 }
 
-//- An update rule over every fluid particle, then the periodic wrap; x0 moves
-//  with its wrapped particle (the RK3 stages combine x and x0).
+//- An update rule over every fluid particle, then the periodic wrap. x0 is
+//  stored as the offset d0 = x0 - x in real: it is at most a few dt |v| (x0
+//  is the step's start or the previous step), so float keeps it to ~1e-8 dx
+//  (12 bytes a particle instead of 24). The wrap moves x and x0 together: d0
+//  is the same before and after it.
 template<class Rule>
 __global__ void updateKernel(int n, CellGrid grid, Rule rule, FluidState s)
 {
     const int i = int(blockIdx.x * blockDim.x + threadIdx.x);
     if (i >= n) return;
-    rule(i, s);
-    const dvec before = s.x[i];
-    grid.wrap(s.x[i]);
-    s.x0[i] += s.x[i] - before;
+    dvec x = s.x[i];
+    dvec x0 = x + dvec(s.d0[i]);
+    rule(i, s, x, x0);
+    s.d0[i] = rvec(x0 - x);
+    grid.wrap(x);
+    s.x[i] = x;
 }
 
 struct Rk3Rule
 {
     double c, dt;
-    __device__ void operator()(int i, const FluidState& s) const
+    __device__ void operator()(int i, const FluidState& s, dvec& x, dvec& x0) const
     {
-        rk3Stage(s.x[i], s.U[i], s.rho[i], s.x0[i], s.v0[i], s.rho0[i], s.acc[i], s.drho[i], c, dt);
+        rk3Stage(x, s.U[i], s.rho[i], x0, s.v0[i], s.rho0[i], s.acc[i], s.drho[i], c, dt);
     }
 };
 
 struct SymplecticPredictRule
 {
     double dt;
-    __device__ void operator()(int i, const FluidState& s) const
+    __device__ void operator()(int i, const FluidState& s, dvec& x, dvec& x0) const
     {
-        symplecticPredict(s.x[i], s.U[i], s.rho[i], s.x0[i], s.v0[i], s.rho0[i], s.acc[i], s.drho[i], dt);
+        symplecticPredict(x, s.U[i], s.rho[i], x0, s.v0[i], s.rho0[i], s.acc[i], s.drho[i], dt);
     }
 };
 
 struct SymplecticCorrectRule
 {
     double dt;
-    __device__ void operator()(int i, const FluidState& s) const
+    __device__ void operator()(int i, const FluidState& s, dvec& x, dvec& x0) const
     {
-        symplecticCorrect(s.x[i], s.U[i], s.rho[i], s.x0[i], s.v0[i], s.rho0[i], s.acc[i], s.drho[i], dt);
+        symplecticCorrect(x, s.U[i], s.rho[i], x0, s.v0[i], s.rho0[i], s.acc[i], s.drho[i], dt);
     }
 };
 
@@ -375,19 +380,18 @@ struct VerletRule
 {
     double dt;
     bool euler;
-    __device__ void operator()(int i, const FluidState& s) const
+    __device__ void operator()(int i, const FluidState& s, dvec& x, dvec& x0) const
     {
-        verletStep(s.x[i], s.U[i], s.rho[i], s.x0[i], s.v0[i], s.rho0[i], s.acc[i], s.drho[i], dt, euler);
+        verletStep(x, s.U[i], s.rho[i], x0, s.v0[i], s.rho0[i], s.acc[i], s.drho[i], dt, euler);
     }
 };
 
-static __global__ void saveStateKernel(int n, const dvec* __restrict__ x, const rvec* __restrict__ U,
-                                const real* __restrict__ rho, dvec* __restrict__ x0, rvec* __restrict__ v0,
-                                real* __restrict__ rho0)
+static __global__ void saveStateKernel(int n, const rvec* __restrict__ U, const real* __restrict__ rho,
+                                       rvec* __restrict__ d0, rvec* __restrict__ v0, real* __restrict__ rho0)
 {
     const int i = int(blockIdx.x * blockDim.x + threadIdx.x);
     if (i >= n) return;
-    x0[i] = x[i];
+    d0[i] = rvec();   // x0 = x
     v0[i] = U[i];
     rho0[i] = rho[i];
 }
@@ -486,16 +490,17 @@ public:
             if (fluid.patch[i] == ParticleSet::ghostPatch) ids[i] = -ids[i] - 1;
         id_.upload(ids);
         const std::size_t n = std::size_t(n_);
-        x0_.resize(n); v0_.resize(n); rho0_.resize(n);
+        d0_.resize(n); v0_.resize(n); rho0_.resize(n);
         acc_.resize(n); drho_.resize(n); points_.resize(n); pos_.resize(n);
-        key_.resize(n); sorted_.resize(n);
-        static_assert(sizeof(cudaKernels::PackedPoint) >= sizeof(dvec) && sizeof(cudaKernels::real4) >= sizeof(int),
+        sorted_.resize(n);
+        static_assert(sizeof(cudaKernels::PackedPoint) >= sizeof(dvec) && sizeof(cudaKernels::PackedPoint) >= 2 * sizeof(int)
+                          && sizeof(cudaKernels::real4) >= sizeof(int),
                       "the work arrays double as the sort's and the permutation's scratch");
         cellStart_.resize(std::size_t(nCells_) + 1);
         limits_.resize(1);
         SPH_CUDA(cudaMemset(limits_.data(), 0, limits_.bytes()));
         // Defined start-of-step state and rates (as the CPU's value-initialised vectors).
-        SPH_CUDA(cudaMemset(x0_.data(), 0, x0_.bytes()));
+        SPH_CUDA(cudaMemset(d0_.data(), 0, d0_.bytes()));
         SPH_CUDA(cudaMemset(v0_.data(), 0, v0_.bytes()));
         SPH_CUDA(cudaMemset(rho0_.data(), 0, rho0_.bytes()));
         SPH_CUDA(cudaMemset(acc_.data(), 0, acc_.bytes()));
@@ -542,7 +547,7 @@ private:
     void launchEvaluation()
     {
         using namespace cudaKernels;
-        cellKeyKernel<<<blocks(n_), blockSize>>>(n_, grid_, x_.data(), key_.data(), indexScratch());
+        cellKeyKernel<<<blocks(n_), blockSize>>>(n_, grid_, x_.data(), keyScratch(), indexScratch());
         SPH_CUDA_LAUNCHED("cellKeyKernel");
         sortByCell();
         gatherPointsKernel<<<blocks(n_), blockSize>>>(n_, grid_, eos_, sorted_.data(), x_.data(), U_.data(),
@@ -580,7 +585,7 @@ public:
     {
         if (n_ == 0) return;
         cudaKernels::saveStateKernel<<<cudaKernels::blocks(n_), cudaKernels::blockSize>>>(
-            n_, x_.data(), U_.data(), rho_.data(), x0_.data(), v0_.data(), rho0_.data());
+            n_, U_.data(), rho_.data(), d0_.data(), v0_.data(), rho0_.data());
         SPH_CUDA_LAUNCHED("saveStateKernel");
     }
 
@@ -603,7 +608,7 @@ public:
     {
         using namespace cudaKernels;
         if (n_ == 0) return;
-        cellKeyKernel<<<blocks(n_), blockSize>>>(n_, grid_, x_.data(), key_.data(), indexScratch());
+        cellKeyKernel<<<blocks(n_), blockSize>>>(n_, grid_, x_.data(), keyScratch(), indexScratch());
         SPH_CUDA_LAUNCHED("cellKeyKernel");
         sortByCell();
         permute(x_);
@@ -611,7 +616,7 @@ public:
         permute(rho_);
         permute(mass_);
         permute(id_);
-        permute(x0_);
+        permute(d0_);
         permute(v0_);
         permute(rho0_);
     }
@@ -651,8 +656,8 @@ public:
     //  cells and CUB's scratch).
     std::size_t bytesPerParticle() const
     {
-        // x, x0; U, v0, acc; rho, rho0, mass, drho; id; key, sorted; the cell-ordered work arrays
-        return sizeof(dvec) * 2 + sizeof(rvec) * 3 + sizeof(real) * 4 + sizeof(std::int64_t) + sizeof(int) * 2
+        // x; x0 - x, U, v0, acc; rho, rho0, mass, drho; id; sorted; the cell-ordered work arrays
+        return sizeof(dvec) + sizeof(rvec) * 4 + sizeof(real) * 4 + sizeof(std::int64_t) + sizeof(int)
              + sizeof(cudaKernels::real4) + sizeof(cudaKernels::PackedPoint);
     }
 
@@ -661,7 +666,7 @@ private:
     void update(const Rule& rule)
     {
         if (n_ == 0) return;
-        const cudaKernels::FluidState s{x_.data(), U_.data(), rho_.data(), x0_.data(), v0_.data(), rho0_.data(),
+        const cudaKernels::FluidState s{x_.data(), U_.data(), rho_.data(), d0_.data(), v0_.data(), rho0_.data(),
                                         acc_.data(), drho_.data()};
         cudaKernels::updateKernel<<<cudaKernels::blocks(n_), cudaKernels::blockSize>>>(n_, grid_, rule, s);
         SPH_CUDA_LAUNCHED("updateKernel");
@@ -669,14 +674,16 @@ private:
 
     //- The sort's input indices live in the points array (free until gatherPoints).
     int* indexScratch() { return reinterpret_cast<int*>(points_.data()); }
+    //- And the cell keys right after them (points_ holds 8 ints a particle).
+    int* keyScratch() { return reinterpret_cast<int*>(points_.data()) + n_; }
 
-    //- Cell keys in key_, indices in indexScratch() -> sorted_ and cellStart_.
+    //- Cell keys in keyScratch(), indices in indexScratch() -> sorted_ and cellStart_.
     //  CUB's double-buffer sort: the alternate keys live in pos_ (free until
     //  gatherPoints), so the sort needs no array of its own.
     void sortByCell()
     {
         const cudaPrimitives::SortedPairs r = cudaPrimitives::sortPairs(
-            key_.data(), reinterpret_cast<int*>(pos_.data()), indexScratch(), sorted_.data(), n_, keyBits_, cubTemp_);
+            keyScratch(), reinterpret_cast<int*>(pos_.data()), indexScratch(), sorted_.data(), n_, keyBits_, cubTemp_);
         if (r.values != sorted_.data())
             SPH_CUDA(cudaMemcpyAsync(sorted_.data(), r.values, sizeof(int) * std::size_t(n_), cudaMemcpyDeviceToDevice));
         cudaPrimitives::cellStarts(r.keys, n_, nCells_, cellStart_.data());
@@ -708,13 +715,13 @@ private:
     DeviceArray<cudaKernels::real4> boundaryPos_;
     DeviceArray<int> boundaryCellStart_;
 
-    DeviceArray<dvec> x_, x0_;
-    DeviceArray<rvec> U_, v0_, acc_;
+    DeviceArray<dvec> x_;
+    DeviceArray<rvec> d0_, U_, v0_, acc_;
     DeviceArray<real> rho_, rho0_, mass_, drho_;
     DeviceArray<std::int64_t> id_;
     DeviceArray<cudaKernels::real4> pos_;             //!< cell order, rebuilt each evaluation
     DeviceArray<cudaKernels::PackedPoint> points_;    //!< cell order, rebuilt each evaluation
-    DeviceArray<int> key_, sorted_, cellStart_;
+    DeviceArray<int> sorted_, cellStart_;
     DeviceArray<cudaKernels::LimitAccumulator> limits_;
     unsigned long long reportedPairs_ = 0;   //!< the device's pair counter at the last report
     DeviceArray<unsigned char> cubTemp_;
