@@ -206,6 +206,7 @@ struct EvaluateArgs
     const PackedPoint* points;   //!< by sorted position
     int nBoundary;
     const int* boundaryCellStart;
+    const unsigned char* boundaryNear;   //!< by fluid cell: a boundary particle within reach cells
     const real4* boundaryPos;    //!< in cell order, w = cx*32 + patch
     rvec* acc;
     real* drho;
@@ -292,7 +293,8 @@ __global__ void SPH_EVALUATE_BOUNDS evaluateKernel(const EvaluateArgs<Pair, Fric
         rvec acc = rates.acc + a.g;
         unsigned touched = 0;   // friction patches this particle interacts with
         RowCursor bc;
-        if (a.nBoundary > 0 && bc.start(a.rows, a.boundaryCellStart, c, lA, a.boundaryRadius, a.reach))
+        if (a.nBoundary > 0 && a.boundaryNear[a.grid.cellIndex(c[0], c[1], c[2])]
+            && bc.start(a.rows, a.boundaryCellStart, c, lA, a.boundaryRadius, a.reach))
             do
             {
                 for (int j = bc.m; j < bc.end; ++j)
@@ -474,6 +476,7 @@ public:
                 SPH_CUDA(cudaDeviceSynchronize());
             }
             boundaryCellStart_.upload(cells.cellStart());
+            boundaryNear_.upload(cellsNearBoundary(cells.cellStart()));
         }
 
         // Fluid: wrapped as CpuBackend does, then into cell order.
@@ -544,6 +547,39 @@ public:
     }
 
 private:
+    //- By cell: 1 where a boundary particle lies within reach_ cells along
+    //  every axis (periodic axes wrapped), i.e. where the boundary rows can
+    //  hold one. Far from the walls the boundary pass then costs one load,
+    //  not the 25 rows' set-up (3-D).
+    std::vector<unsigned char> cellsNearBoundary(const std::vector<int>& cellStart) const
+    {
+        std::vector<unsigned char> near(std::size_t(nCells_), 0);
+        int n[3];
+        for (int ax = 0; ax < 3; ++ax) n[ax] = grid_.nCells(ax);
+        const auto axisRange = [&](int ax, int c, int d, int& k) {
+            k = c + d;
+            if (n[ax] == 1) { k = 0; return d == 0; }
+            if (grid_.periodic(ax)) { k = (k % n[ax] + n[ax]) % n[ax]; return true; }
+            return k >= 0 && k < n[ax];
+        };
+        for (int cz = 0; cz < n[2]; ++cz)
+            for (int cy = 0; cy < n[1]; ++cy)
+                for (int cx = 0; cx < n[0]; ++cx)
+                {
+                    const int cell = grid_.cellIndex(cx, cy, cz);
+                    if (cellStart[std::size_t(cell)] == cellStart[std::size_t(cell) + 1]) continue;
+                    for (int dz = -reach_; dz <= reach_; ++dz)
+                        for (int dy = -reach_; dy <= reach_; ++dy)
+                            for (int dx = -reach_; dx <= reach_; ++dx)
+                            {
+                                int kx, ky, kz;
+                                if (axisRange(0, cx, dx, kx) && axisRange(1, cy, dy, ky) && axisRange(2, cz, dz, kz))
+                                    near[std::size_t(grid_.cellIndex(kx, ky, kz))] = 1;
+                            }
+                }
+        return near;
+    }
+
     void launchEvaluation()
     {
         using namespace cudaKernels;
@@ -558,7 +594,7 @@ private:
         SPH_CUDA(cudaMemsetAsync(limits_.data(), 0, offsetof(LimitAccumulator, pairs)));
         const EvaluateArgs<Pair, Friction> a{n_, grid_, pair_, friction_, g_, ljRange2_, lj_.data(), RowGrid(grid_), reach_,
                                              float(fluidRadius_), float(boundaryRadius_), cellStart_.data(), sorted_.data(), x_.data(), id_.data(), pos_.data(),
-                                             points_.data(), nBoundary_, boundaryCellStart_.data(),
+                                             points_.data(), nBoundary_, boundaryCellStart_.data(), boundaryNear_.data(),
                                              boundaryPos_.data(), acc_.data(), drho_.data(), limits_.data()};
         evaluateKernel<Pair, Friction><<<blocks(n_), blockSize>>>(a);
         SPH_CUDA_LAUNCHED("evaluateKernel");
@@ -714,6 +750,7 @@ private:
     DeviceArray<LennardJonesMonaghan1994> lj_;
     DeviceArray<cudaKernels::real4> boundaryPos_;
     DeviceArray<int> boundaryCellStart_;
+    DeviceArray<unsigned char> boundaryNear_;
 
     DeviceArray<dvec> x_;
     DeviceArray<rvec> d0_, U_, v0_, acc_;
