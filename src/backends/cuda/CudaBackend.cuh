@@ -56,6 +56,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -500,6 +501,9 @@ public:
                           && sizeof(cudaKernels::real4) >= sizeof(int),
                       "the work arrays double as the sort's and the permutation's scratch");
         cellStart_.resize(std::size_t(nCells_) + 1);
+        SPH_CUDA(cudaStreamCreate(&stream_));
+        const char* graphs = std::getenv("SPHFOAM_CUDA_GRAPHS");
+        useGraphs_ = !(graphs && std::string(graphs) == "0");
         limits_.resize(1);
         SPH_CUDA(cudaMemset(limits_.data(), 0, limits_.bytes()));
         // Defined start-of-step state and rates (as the CPU's value-initialised vectors).
@@ -513,6 +517,14 @@ public:
         std::cout << "cuda back end: " << n_ << " fluid and " << nBoundary_ << " boundary particles, " << nCells_
                   << " cells of R/" << reach_ << "; " << bytesPerParticle() << " bytes of device arrays a fluid particle" << std::endl;
     }
+
+    ~CudaBackend() override
+    {
+        if (evaluationGraph_) cudaGraphExecDestroy(evaluationGraph_);
+        if (stream_) cudaStreamDestroy(stream_);
+    }
+    CudaBackend(const CudaBackend&) = delete;
+    CudaBackend& operator=(const CudaBackend&) = delete;
 
     std::string name() const override
     {
@@ -580,23 +592,52 @@ private:
         return near;
     }
 
+    //- One evaluation's launches (cell keys, sort, cell starts, points,
+    //  limits reset, pair loop) on stream_. From the second evaluation on
+    //  they are replayed as one CUDA graph: a small case is launch-bound
+    //  (~8 launches an evaluation, each a few microseconds of host time), and
+    //  nothing in them changes between evaluations (the same arrays, n and
+    //  sort buffers; the first evaluation sized CUB's scratch). The update
+    //  kernels stay on the legacy default stream, which orders itself with
+    //  stream_ (a blocking stream). SPHFOAM_CUDA_GRAPHS=0 launches plainly.
     void launchEvaluation()
     {
+        if (evaluationGraph_)
+        {
+            SPH_CUDA(cudaGraphLaunch(evaluationGraph_, stream_));
+            return;
+        }
+        if (!useGraphs_ || evaluations_++ == 0)
+        {
+            enqueueEvaluation();
+            return;
+        }
+        cudaGraph_t graph = nullptr;
+        SPH_CUDA(cudaStreamBeginCapture(stream_, cudaStreamCaptureModeThreadLocal));
+        enqueueEvaluation();
+        SPH_CUDA(cudaStreamEndCapture(stream_, &graph));
+        SPH_CUDA(cudaGraphInstantiate(&evaluationGraph_, graph, 0));
+        SPH_CUDA(cudaGraphDestroy(graph));
+        SPH_CUDA(cudaGraphLaunch(evaluationGraph_, stream_));
+    }
+
+    void enqueueEvaluation()
+    {
         using namespace cudaKernels;
-        cellKeyKernel<<<blocks(n_), blockSize>>>(n_, grid_, x_.data(), keyScratch(), indexScratch());
+        cellKeyKernel<<<blocks(n_), blockSize, 0, stream_>>>(n_, grid_, x_.data(), keyScratch(), indexScratch());
         SPH_CUDA_LAUNCHED("cellKeyKernel");
-        sortByCell();
-        gatherPointsKernel<<<blocks(n_), blockSize>>>(n_, grid_, eos_, sorted_.data(), x_.data(), U_.data(),
-                                                      rho_.data(), mass_.data(), pos_.data(), points_.data());
+        sortByCell(stream_);
+        gatherPointsKernel<<<blocks(n_), blockSize, 0, stream_>>>(n_, grid_, eos_, sorted_.data(), x_.data(), U_.data(),
+                                                                  rho_.data(), mass_.data(), pos_.data(), points_.data());
         SPH_CUDA_LAUNCHED("gatherPointsKernel");
 
         // The maxima start again; the pair counter runs on (reportPairs).
-        SPH_CUDA(cudaMemsetAsync(limits_.data(), 0, offsetof(LimitAccumulator, pairs)));
+        SPH_CUDA(cudaMemsetAsync(limits_.data(), 0, offsetof(LimitAccumulator, pairs), stream_));
         const EvaluateArgs<Pair, Friction> a{n_, grid_, pair_, friction_, g_, ljRange2_, lj_.data(), RowGrid(grid_), reach_,
                                              float(fluidRadius_), float(boundaryRadius_), cellStart_.data(), sorted_.data(), x_.data(), id_.data(), pos_.data(),
                                              points_.data(), nBoundary_, boundaryCellStart_.data(), boundaryNear_.data(),
                                              boundaryPos_.data(), acc_.data(), drho_.data(), limits_.data()};
-        evaluateKernel<Pair, Friction><<<blocks(n_), blockSize>>>(a);
+        evaluateKernel<Pair, Friction><<<blocks(n_), blockSize, 0, stream_>>>(a);
         SPH_CUDA_LAUNCHED("evaluateKernel");
     }
 
@@ -716,13 +757,15 @@ private:
     //- Cell keys in keyScratch(), indices in indexScratch() -> sorted_ and cellStart_.
     //  CUB's double-buffer sort: the alternate keys live in pos_ (free until
     //  gatherPoints), so the sort needs no array of its own.
-    void sortByCell()
+    void sortByCell(cudaStream_t stream = 0)
     {
         const cudaPrimitives::SortedPairs r = cudaPrimitives::sortPairs(
-            keyScratch(), reinterpret_cast<int*>(pos_.data()), indexScratch(), sorted_.data(), n_, keyBits_, cubTemp_);
+            keyScratch(), reinterpret_cast<int*>(pos_.data()), indexScratch(), sorted_.data(), n_, keyBits_, cubTemp_,
+            stream);
         if (r.values != sorted_.data())
-            SPH_CUDA(cudaMemcpyAsync(sorted_.data(), r.values, sizeof(int) * std::size_t(n_), cudaMemcpyDeviceToDevice));
-        cudaPrimitives::cellStarts(r.keys, n_, nCells_, cellStart_.data());
+            SPH_CUDA(cudaMemcpyAsync(sorted_.data(), r.values, sizeof(int) * std::size_t(n_), cudaMemcpyDeviceToDevice,
+                                     stream));
+        cudaPrimitives::cellStarts(r.keys, n_, nCells_, cellStart_.data(), stream);
     }
 
     //- a <- a[sorted_] through the points array (free outside evaluate()).
@@ -760,6 +803,10 @@ private:
     DeviceArray<cudaKernels::PackedPoint> points_;    //!< cell order, rebuilt each evaluation
     DeviceArray<int> sorted_, cellStart_;
     DeviceArray<cudaKernels::LimitAccumulator> limits_;
+    cudaStream_t stream_ = nullptr;               //!< the evaluation's (blocking: ordered with stream 0)
+    cudaGraphExec_t evaluationGraph_ = nullptr;
+    bool useGraphs_ = true;
+    int evaluations_ = 0;
     unsigned long long reportedPairs_ = 0;   //!< the device's pair counter at the last report
     DeviceArray<unsigned char> cubTemp_;
     mutable std::vector<dvec> hostX_;

@@ -5,6 +5,8 @@
 
 #include "DeviceArray.H"
 
+#include <cuda_runtime.h>
+
 namespace sphFoam
 {
 //- Per-particle terms of the step limits (squared |a| and |v|, as CpuBackend
@@ -28,12 +30,13 @@ struct SortedPairs
 //- Stable radix sort of (keys, values) by the low endBit bits of the keys,
 //  ping-ponging between each array and its alternate (CUB's DoubleBuffer: no
 //  copy of the arrays in the scratch). Both inputs are overwritten.
+//  On `stream` (capturable in a CUDA graph once temp is large enough).
 SortedPairs sortPairs(int* keys, int* keysAlt, int* values, int* valuesAlt, int n, int endBit,
-                      DeviceArray<unsigned char>& temp);
+                      DeviceArray<unsigned char>& temp, cudaStream_t stream = 0);
 
 //- cellStart[c] = first position of cell c in the sorted keys, c = 0..nCells
 //  (cellStart[nCells] = n). Every entry is written.
-void cellStarts(const int* sortedKeys, int n, int nCells, int* cellStart);
+void cellStarts(const int* sortedKeys, int n, int nCells, int* cellStart, cudaStream_t stream = 0);
 
 //- Bits needed for keys 0..nCells-1 (at least 1).
 int keyBits(int nCells);

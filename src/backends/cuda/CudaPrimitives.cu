@@ -29,22 +29,22 @@ int keyBits(int nCells)
 }
 
 SortedPairs sortPairs(int* keys, int* keysAlt, int* values, int* valuesAlt, int n, int endBit,
-                      DeviceArray<unsigned char>& temp)
+                      DeviceArray<unsigned char>& temp, cudaStream_t stream)
 {
     if (n == 0) return SortedPairs{keys, values};
     cub::DoubleBuffer<int> k(keys, keysAlt), v(values, valuesAlt);
     std::size_t bytes = 0;
-    SPH_CUDA(cub::DeviceRadixSort::SortPairs(nullptr, bytes, k, v, n, 0, endBit));
+    SPH_CUDA(cub::DeviceRadixSort::SortPairs(nullptr, bytes, k, v, n, 0, endBit, stream));
     ensure(temp, bytes);
     bytes = temp.size();
-    SPH_CUDA(cub::DeviceRadixSort::SortPairs(temp.data(), bytes, k, v, n, 0, endBit));
+    SPH_CUDA(cub::DeviceRadixSort::SortPairs(temp.data(), bytes, k, v, n, 0, endBit, stream));
     return SortedPairs{k.Current(), v.Current()};
 }
 
-void cellStarts(const int* sortedKeys, int n, int nCells, int* cellStart)
+void cellStarts(const int* sortedKeys, int n, int nCells, int* cellStart, cudaStream_t stream)
 {
     const int threads = 256;
-    cellStartKernel<<<(n + 1 + threads - 1) / threads, threads>>>(sortedKeys, n, nCells, cellStart);
+    cellStartKernel<<<(n + 1 + threads - 1) / threads, threads, 0, stream>>>(sortedKeys, n, nCells, cellStart);
     SPH_CUDA_LAUNCHED("cellStartKernel");
 }
 
