@@ -49,8 +49,10 @@ TEST(CudaParallel, damBreakOnTwoRanksOfOneGpuEqualsSerial)
     ASSERT_EQ(gpu.run("sphFoam", "-backend cuda"), 0) << gpu.logTail("sphFoam");
     ASSERT_EQ(parallel.run("decomposePar"), 0) << parallel.logTail("decomposePar");
     ASSERT_EQ(parallel.runParallel("sphFoam", 2, "-backend cuda"), 0) << parallel.logTail("sphFoam-parallel", 40);
-    // Each rank built its own CUDA back end (on the same device).
-    EXPECT_EQ(count(parallel.log("sphFoam-parallel"), "cuda back end:"), 2u) << parallel.logTail("sphFoam-parallel", 60);
+    // Each rank built its own CUDA back end (on the same device), again at
+    // every halo rebuild.
+    EXPECT_GE(count(parallel.log("sphFoam-parallel"), "cuda back end:"), 2u) << parallel.logTail("sphFoam-parallel", 60);
+    EXPECT_EQ(count(parallel.log("sphFoam-parallel"), "cpu<"), 0u) << "a rank ran on the CPU back end";
     ASSERT_EQ(parallel.run("reconstructPar"), 0) << parallel.logTail("reconstructPar");
     test::expectSameRun(gpu.dir(), cpu.dir(), parallel.dir(), endTime, "dam break, cuda", "2 ranks on one GPU against serial",
                         "serial cpu against serial cuda");
