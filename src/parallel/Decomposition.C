@@ -90,6 +90,25 @@ int Decomposition::owner(const dvec& x) const
     return i[0] + n[0] * (i[1] + n[1] * i[2]);
 }
 
+int Decomposition::cutAxis() const
+{
+    int axis = -1;
+    for (int a = 0; a < 3; ++a)
+        if (n[a] > 1)
+        {
+            if (axis >= 0) return -1;
+            axis = a;
+        }
+    return axis;
+}
+
+void Decomposition::balanceAlong(std::vector<double> coordinates)
+{
+    const int a = cutAxis();
+    if (a < 0 || coordinates.empty()) return;
+    cuts[a] = balancedCuts(std::move(coordinates), cuts[a].front(), cuts[a].back(), n[a]);
+}
+
 void Decomposition::box(int p, dvec& lo, dvec& hi) const
 {
     if (p < 0 || p >= product(n))
@@ -147,6 +166,11 @@ Decomposition Decomposition::fromDict(const Dictionary& d, const SceneParameters
         for (std::size_t i = 0; i < fluid.size(); ++i) v[i] = fluid.x[i][a];
         dec.n[a] = dec.numberOfSubdomains;
         dec.cuts[a] = balancedCuts(std::move(v), scene.lower[a], scene.upper[a], dec.n[a]);
+        dec.rebalance = c.found("rebalance")
+            ? c.getCheck<double>("rebalance", [](double f) { return f >= 0 && f < 1e300; },
+                                 "a fraction >= 0 (the largest rank's excess over the mean fluid count that "
+                                 "moves the cuts; 0: never)")
+            : 0.1;
     }
     return dec;
 }
@@ -179,6 +203,9 @@ Decomposition Decomposition::read(const std::filesystem::path& file)
             if (!std::isfinite(c[i]) || (i > 0 && c[i] < c[i - 1]))
                 d.fatal(key, "expects finite positions in increasing order");
     }
+    if (d.found("rebalance"))
+        dec.rebalance = d.getCheck<double>("rebalance", [](double f) { return f >= 0 && f < 1e300; },
+                                           "a fraction >= 0 (0: never)");
     return dec;
 }
 
@@ -197,6 +224,7 @@ std::string Decomposition::dictionaryText() const
         for (std::size_t i = 0; i < cuts[a].size(); ++i) os << (i ? " " : "") << io::formatShortest(cuts[a][i]);
         os << ");\n";
     }
+    os << "rebalance       " << io::formatShortest(rebalance) << ";\n";
     os << "\n// ************************************************************************* //\n";
     return os.str();
 }

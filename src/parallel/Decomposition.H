@@ -9,10 +9,13 @@
 //   simpleCoeffs    { n (2 1 1); } // equal cuts of the domain box along each axis
 //   balancedCoeffs  { axis x; }    // cuts along one axis at equal fluid particle counts
 //                                  // (the channel axis: a reach with uneven depth)
+//                   { rebalance 0.1; }  // optional: sphFoam -parallel moves the cuts when the
+//                                  // largest rank holds this fraction more than the mean
+//                                  // (default 0.1; 0: never)
 // decomposePar writes the result, the same for every processor, to
 // processorN/constant/decomposition (this class's dictionary form):
 //   numberOfSubdomains 2; n (2 1 1);
-//   xCuts (0 1.25 2); yCuts (lo hi); zCuts (lo hi);
+//   xCuts (0 1.25 2); yCuts (lo hi); zCuts (lo hi); rebalance 0.1;
 #pragma once
 
 #include "primitives/Vec3.H"
@@ -36,6 +39,15 @@ public:
     //- Per axis n[a] + 1 increasing cut positions: the first is the domain's
     //  lower bound, the last its upper bound.
     std::array<std::vector<double>, 3> cuts;
+    //- Move the cuts at run time when the largest rank's fluid count exceeds
+    //  the mean by this fraction (0: never; method balanced only).
+    double rebalance = 0;
+
+    //- The one axis cut into several boxes (the others have one), or -1.
+    int cutAxis() const;
+    //- Cut the cut axis anew at equal counts of these coordinates (every rank's
+    //  fluid along it): the same cuts on every rank given the same values.
+    void balanceAlong(std::vector<double> coordinates);
 
     //- The processor owning position x (outside the domain: the nearest box).
     int owner(const dvec& x) const;

@@ -133,6 +133,21 @@ TEST(Decomposition, balancedCutsBetweenColumnsAtEqualCounts)
     for (std::size_t i = 1; i < d4.cuts[0].size(); ++i) EXPECT_LT(d4.cuts[0][i - 1], d4.cuts[0][i]);
 }
 
+TEST(Decomposition, rebalanceDefaultsToATenthForBalancedAndMovesTheOneCutAxis)
+{
+    const ParticleSet f = unevenColumns();
+    Decomposition d = fromText("numberOfSubdomains 2; method balanced; balancedCoeffs { axis x; }", scene(2), f);
+    EXPECT_EQ(d.rebalance, 0.1);
+    EXPECT_EQ(d.cutAxis(), 0);
+    EXPECT_EQ(fromText("numberOfSubdomains 2; method simple; simpleCoeffs { n (2 1 1); }", scene(2), f).rebalance, 0.0);
+    // Coordinates crowded to the right: the cut follows them, the ends stay.
+    const std::vector<double> before = d.cuts[0];
+    d.balanceAlong({0.1, 0.9, 1.0, 1.1, 1.2, 1.3});
+    EXPECT_EQ(d.cuts[0].front(), before.front());
+    EXPECT_EQ(d.cuts[0].back(), before.back());
+    EXPECT_DOUBLE_EQ(d.cuts[0][1], 1.05);   // three on each side
+}
+
 TEST(Decomposition, balancedAlongZ)
 {
     const ParticleSet f = unevenColumns();   // rows z = 0.05 + 0.1 k hold 10 - k particles too
@@ -158,12 +173,14 @@ TEST(Decomposition, dictionaryTextReadsBackExactly)
     d.cuts[0] = {-0.09, 0.1 + 0.2, 1.0 / 3.0, 5.09};
     d.cuts[1] = {0, 0};
     d.cuts[2] = {-1e-300, 0.7, 3.0000000000000004};
+    d.rebalance = 0.05;
     const fs::path file = scratchFile("decomposition");
     std::ofstream(file) << d.dictionaryText();
     const Decomposition r = Decomposition::read(file);
     EXPECT_EQ(r.numberOfSubdomains, d.numberOfSubdomains);
     EXPECT_EQ(r.n, d.n);
     for (int a = 0; a < 3; ++a) EXPECT_EQ(r.cuts[a], d.cuts[a]) << "axis " << a;   // the same doubles
+    EXPECT_EQ(r.rebalance, d.rebalance);
     for (const dvec& x : {dvec(0.2, 0, 0.1), dvec(0.32, 0, 1), dvec(4, 0, 2.9)}) EXPECT_EQ(r.owner(x), d.owner(x));
     EXPECT_NE(d.dictionaryText().find("object          decomposition;"), std::string::npos);
     fs::remove_all(file.parent_path());
@@ -262,7 +279,9 @@ INSTANTIATE_TEST_SUITE_P(Entries, BadDecomposeParDict, ::testing::Values(
     BadDict{"unknownAxis", "numberOfSubdomains 2;\nmethod balanced;\nbalancedCoeffs\n{\n    axis w;\n}\n", 2, "axis", 5,
             {"w", "x", "y", "z"}},
     BadDict{"axisYIn2D", "numberOfSubdomains 2;\nmethod balanced;\nbalancedCoeffs\n{\n    axis y;\n}\n", 2, "axis", 5,
-            {"2-D", "x and z"}}),
+            {"2-D", "x and z"}},
+    BadDict{"negativeRebalance", "numberOfSubdomains 2;\nmethod balanced;\nbalancedCoeffs\n{\n    axis x;\n    rebalance -0.1;\n}\n",
+            2, "rebalance", 6, {"fraction >= 0"}}),
     [](const ::testing::TestParamInfo<BadDict>& i) { return std::string(i.param.name); });
 
 TEST(BadDecomposeParDictEntries, balancedWithoutFluid)

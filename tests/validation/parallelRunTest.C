@@ -16,6 +16,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <functional>
 
 using namespace sphFoam;
 
@@ -31,8 +33,11 @@ int runSerial(const test::CaseRunner& c, const char* threads, const std::string&
 
 //- The serial runs on 1 and 2 threads and the 2-rank run of a tutorial to
 //  endTime (pre: the applications before sphFoam), compared at endTime.
+//  edit: a change to every copy of the case before it runs.
 void serialAgainstTwoRanks(const std::string& tutorial, const std::string& name, const std::string& endTime,
-                           const std::vector<std::string>& pre, const std::string& serialArgs)
+                           const std::vector<std::string>& pre, const std::string& serialArgs,
+                           const std::function<void(const test::CaseRunner&)>& edit = {},
+                           std::string* parallelLog = nullptr)
 {
     test::CaseRunner serial(tutorial, name + "Serial");
     test::CaseRunner serial2(tutorial, name + "Serial2");
@@ -42,12 +47,14 @@ void serialAgainstTwoRanks(const std::string& tutorial, const std::string& name,
         c->setEntry("system/controlDict", "endTime", endTime);
         c->setEntry("system/controlDict", "writeInterval", endTime);
         c->setEntry("system/sphSchemes", "integrator", "tvdRK3");   // verlet is not offered in parallel yet
+        if (edit) edit(*c);
         for (const auto& app : pre) ASSERT_EQ(c->run(app), 0) << c->logTail(app);
     }
     ASSERT_EQ(runSerial(serial, "1", serialArgs), 0) << serial.logTail("sphFoam");
     ASSERT_EQ(runSerial(serial2, "2", serialArgs), 0) << serial2.logTail("sphFoam");
     ASSERT_EQ(parallel.run("decomposePar"), 0) << parallel.logTail("decomposePar");
     ASSERT_EQ(parallel.runParallel("sphFoam", 2), 0) << parallel.logTail("sphFoam-parallel", 40);
+    if (parallelLog) *parallelLog = parallel.log("sphFoam-parallel");
     ASSERT_EQ(parallel.run("reconstructPar"), 0) << parallel.logTail("reconstructPar");
     test::expectSameRun(serial.dir(), serial2.dir(), parallel.dir(), endTime, name, "2 ranks against serial",
                         "serial on 2 threads against 1");
@@ -63,4 +70,22 @@ TEST(ParallelRun, periodicChannelOnTwoRanksEqualsSerial)
 {
     serialAgainstTwoRanks("openChannel/periodicChannel2D", "parallelChannel", "1", {"channelDesign", "blockParticles"},
                           "-backend cpu -noFunctionObjects");
+}
+
+// Rebalancing (Decomposition::rebalance): the surge carries fluid across the
+// balanced cut, so with a 2 % tolerance the cut moves during the run; the
+// particles then change ranks, and the result must still be the serial one.
+TEST(ParallelRun, damBreakRebalancesAndEqualsSerial)
+{
+    std::string log;
+    serialAgainstTwoRanks("damBreak/damBreak2D", "parallelRebalance", "0.3", {"blockParticles"}, "-backend cpu",
+                          [](const test::CaseRunner& c) {
+                              std::ofstream(c.dir() / "system/decomposeParDict")
+                                  << "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+                                     "numberOfSubdomains 2;\nmethod balanced;\nbalancedCoeffs { axis x; rebalance 0.02; }\n";
+                          },
+                          &log);
+    EXPECT_NE(log.find("Parallel: rebalanced at step"), std::string::npos) << "the cut never moved";
+    const auto at = log.find("Parallel: rebalanced at step");
+    if (at != std::string::npos) std::cout << "[ figures ] " << log.substr(at, log.find('\n', at) - at) << std::endl;
 }

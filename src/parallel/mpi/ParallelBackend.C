@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <iomanip>
 #include <iostream>
 #include <unordered_map>
 
@@ -66,13 +67,68 @@ ParallelBackend::ParallelBackend(const SceneParameters& scene, const Decompositi
     decomposition_.box(rank_, lo_, hi_);
     skin_ = scene.dx;
     W_ = scene.interactionRadius() + skin_;
-    rebuild(owned);
+    // On a restart a processor's particles are those it owned when it wrote:
+    // by cuts a rebalance may have moved since, and up to the skin outside
+    // its box; migrating first makes the drift bound start from zero truly.
+    rebuild(migrate(owned));
+}
+
+ParticleSet ParallelBackend::migrate(const ParticleSet& owned) const
+{
+    // Every rank's emigrants to every rank; each keeps its own.
+    std::vector<char> leaving;
+    ParticleSet staying(owned.name);
+    for (std::size_t i = 0; i < owned.size(); ++i)
+    {
+        if (decomposition_.owner(owned.x[i]) == rank_)
+            staying.push_back(owned.x[i], owned.U[i], owned.rho[i], owned.p[i], owned.mass[i], ParticleSet::fluidPatch,
+                              owned.id[i]);
+        else
+            pack(owned, i, leaving);
+    }
+    const std::vector<char> all = mpi::allGather(leaving);
+    for (std::size_t k = 0; k < wireCount(all); ++k)
+    {
+        const WireParticle w = unpack(all, k);
+        if (decomposition_.owner(dvec(w.x[0], w.x[1], w.x[2])) == rank_) append(staying, w, ParticleSet::fluidPatch);
+    }
+    return staying;
+}
+
+void ParallelBackend::rebalanceIfDrifted(const ParticleSet& owned)
+{
+    const int a = decomposition_.cutAxis();
+    if (decomposition_.rebalance <= 0 || a < 0) return;
+    const double largest = mpi::allReduceMax(double(owned.size()));
+    const double mean = double(mpi::allReduceSum(owned.size())) / mpi::size();
+    if (largest <= (1 + decomposition_.rebalance) * mean) return;
+    // Every rank the same coordinates in the same order: the same new cuts.
+    std::vector<char> mine(owned.size() * sizeof(double));
+    for (std::size_t i = 0; i < owned.size(); ++i)
+    {
+        const double c = owned.x[i][a];
+        std::memcpy(mine.data() + i * sizeof(double), &c, sizeof(double));
+    }
+    const std::vector<char> all = mpi::allGather(mine);
+    std::vector<double> coordinates(all.size() / sizeof(double));
+    if (!coordinates.empty()) std::memcpy(coordinates.data(), all.data(), coordinates.size() * sizeof(double));
+    decomposition_.balanceAlong(std::move(coordinates));
+    decomposition_.box(rank_, lo_, hi_);
+    ++rebalances_;
+    if (rank_ == 0)
+    {
+        std::cout << "Parallel: rebalanced at step " << steps_ << " (the largest rank held " << std::setprecision(3)
+                  << 100 * (largest / mean - 1) << " % more fluid than the mean): " << "xyz"[a] << "Cuts (";
+        for (std::size_t i = 0; i < decomposition_.cuts[a].size(); ++i)
+            std::cout << (i ? " " : "") << std::setprecision(8) << decomposition_.cuts[a][i];
+        std::cout << ")" << std::setprecision(6) << std::endl;
+    }
 }
 
 ParallelBackend::~ParallelBackend()
 {
-    std::cout << "Parallel: halo rebuilt " << rebuilds_ << " times in " << steps_ << " steps (skin " << skin_ << " m)"
-              << std::endl;
+    std::cout << "Parallel: halo rebuilt " << rebuilds_ << " times in " << steps_ << " steps (skin " << skin_ << " m), "
+              << "rebalanced " << rebalances_ << " times" << std::endl;
 }
 
 std::string ParallelBackend::name() const
@@ -231,22 +287,7 @@ void ParallelBackend::beginStep()
     ++rebuilds_;
     ParticleSet owned;
     download(owned);
-    // Migration: every rank's emigrants to every rank; each keeps its own.
-    std::vector<char> leaving;
-    ParticleSet staying(owned.name);
-    for (std::size_t i = 0; i < owned.size(); ++i)
-    {
-        if (decomposition_.owner(owned.x[i]) == rank_)
-            staying.push_back(owned.x[i], owned.U[i], owned.rho[i], owned.p[i], owned.mass[i], owned.patch[i], owned.id[i]);
-        else
-            pack(owned, i, leaving);
-    }
-    const std::vector<char> all = mpi::allGather(leaving);
-    for (std::size_t k = 0; k < wireCount(all); ++k)
-    {
-        const WireParticle w = unpack(all, k);
-        if (decomposition_.owner(dvec(w.x[0], w.x[1], w.x[2])) == rank_) append(staying, w, ParticleSet::fluidPatch);
-    }
-    rebuild(staying);
+    rebalanceIfDrifted(owned);
+    rebuild(migrate(owned));
 }
 } // namespace sphFoam

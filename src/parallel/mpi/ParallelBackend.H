@@ -20,6 +20,13 @@
 // ghost while 2 d < skin. The rebuild comes when the next step could break
 // that (every ~50 steps in the channel), not every step.
 //
+// Rebalance: at a rebuild, when the largest rank holds more than
+// Decomposition::rebalance (default 0.1 for method balanced) above the mean
+// fluid count, every rank gathers all positions along the cut axis and cuts
+// it again at equal counts (the same cuts everywhere), then the migration
+// moves the particles. The new cuts live in memory only; a restart migrates
+// its particles to the written cuts first, then rebalances again if needed.
+//
 // Exchanges are all-gathers: simple and exact for a few ranks (the CPU runs
 // here); a neighbour-to-neighbour exchange is the next step for many ranks.
 // Verlet is refused (its previous velocity does not migrate yet).
@@ -68,6 +75,12 @@ public:
 
 private:
     void rebuild(const ParticleSet& owned);
+    //- The particles this rank owns after every rank's emigrants have moved (collective).
+    ParticleSet migrate(const ParticleSet& owned) const;
+    //- Where the decomposition allows it (one cut axis, rebalance > 0) and the
+    //  largest rank's count exceeds the mean by more than that fraction: new
+    //  cuts at equal counts, before the migration (collective).
+    void rebalanceIfDrifted(const ParticleSet& owned);
     void refreshGhosts();
     //- Does x lie within W of this rank's box (periodic axes by their nearest image)?
     bool inHalo(const dvec& x) const;
@@ -85,7 +98,7 @@ private:
     double dt_ = 0;        //!< of the last step
     StepLimits last_;      //!< of the last step's first evaluation (global)
     bool firstOfStep_ = true;
-    long rebuilds_ = 0, steps_ = 0;
+    long rebuilds_ = 0, steps_ = 0, rebalances_ = 0;
 
     std::unique_ptr<Backend> local_;
     std::size_t nOwned_ = 0;
