@@ -1,6 +1,7 @@
 // The cell-linked neighbour search against brute force (minimum image).
 #include "CellList.H"
 #include "NeighbourCases.H"
+#include "RowCursor.H"
 #include "TrimmedRows.H"
 
 #include <gtest/gtest.h>
@@ -320,5 +321,122 @@ TEST(NeighbourSearch, trimmedRowsAreExactAndFewer)
         EXPECT_LT(trimmed, untrimmed) << "dimension " << c.dim << ", reach " << c.reach;
         std::cout << "    dimension " << c.dim << ", reach " << c.reach << ": candidates trimmed/full "
                   << double(trimmed) / double(untrimmed) << std::endl;
+    }
+}
+
+// RowCursor (the CUDA pair loop's visit: forEachTrimmedRow resumable and in
+// float) on the same grids, plus shells of points at R (1 - 1e-6) around some
+// queries: every brute-force neighbour within R is visited once, in
+// forEachTrimmedRow's order, and the float pair vector it rebuilds from
+// cell-relative positions and its row offsets is the minimum image to float
+// rounding (far from the origin too). A radius 1 % short fails it (checked);
+// that the 1e-5 margin covers the float rounding is the argument in
+// RowCursor.H: random points do not sample that last ulp.
+TEST(NeighbourSearch, rowCursorIsExactInFloat)
+{
+    struct Case { dvec lo, hi; int dim; std::array<bool, 3> periodic; int reach; };
+    const Case cases[] = {
+        {dvec(0, 0, 0), dvec(1, 1, 1), 3, {true, true, true}, 2},
+        {dvec(-0.3, 0.1, 0), dvec(0.9, 0.8, 0.7), 3, {false, true, false}, 2},
+        {dvec(0, 0, 0), dvec(1.2, 1, 0.9), 3, {true, false, true}, 3},
+        {dvec(0, 0, -0.1), dvec(2, 0, 1.2), 2, {true, false, false}, 2},
+        {dvec(1000, 0, 0), dvec(1002, 0, 1), 2, {true, false, false}, 2},   // far from the origin
+        {dvec(0, 0, 0), dvec(1, 0, 1), 2, {false, false, false}, 3},
+    };
+    const double R = 0.1;
+    std::mt19937 gen(5);
+    for (const Case& c : cases)
+    {
+        const CellGrid g(c.lo, c.hi, R / c.reach, c.dim, c.periodic);
+        const RowGrid rows(g);
+        std::uniform_real_distribution<double> u(-0.05, 1.05);
+        std::vector<dvec> x;
+        for (int i = 0; i < 2500; ++i)
+        {
+            dvec p(c.lo.x + u(gen) * (c.hi.x - c.lo.x), c.dim == 3 ? c.lo.y + u(gen) * (c.hi.y - c.lo.y) : 0.0,
+                   c.lo.z + u(gen) * (c.hi.z - c.lo.z));
+            g.wrap(p);
+            x.push_back(p);
+        }
+        // Around the first 100 points a shell of 40 at R (1 - 1e-6): a visit
+        // that trims a hair too tight misses them.
+        std::normal_distribution<double> n01;
+        for (int i = 0; i < 100; ++i)
+            for (int k = 0; k < 40; ++k)
+            {
+                dvec d(n01(gen), c.dim == 3 ? n01(gen) : 0.0, n01(gen));
+                d = d * (R * (1 - 1e-6) / std::sqrt(magSqr(d)));
+                dvec p = x[std::size_t(i)] + d;
+                g.wrap(p);
+                x.push_back(p);
+            }
+        CellList cl;
+        cl.build(x, g);
+        // Cell-relative positions as the CUDA back end packs them (cellRelative).
+        std::vector<std::array<real, 3>> rel(x.size());
+        std::vector<int> cx(x.size());
+        for (std::size_t j = 0; j < x.size(); ++j)
+        {
+            int cj[3];
+            g.cellCoords(x[j], cj);
+            for (int a = 0; a < 3; ++a) rel[j][std::size_t(a)] = real(x[j][a] - (g.lo_[a] + cj[a] * g.cs_[a]));
+            cx[j] = cj[0];
+        }
+        std::size_t missed = 0, extra = 0, orderDiffers = 0, neighbours = 0;
+        double worst = 0;
+        for (std::size_t i = 0; i < 2500; i += (i < 100 ? 1 : 5))
+        {
+            int ci[3];
+            g.cellCoords(x[i], ci);
+            double l[3];
+            float lf[3];
+            for (int a = 0; a < 3; ++a)
+            {
+                l[a] = x[i][a] - (g.lo_[a] + ci[a] * g.cs_[a]);
+                lf[a] = float(rel[i][std::size_t(a)]);
+            }
+            std::vector<int> reference;   // forEachTrimmedRow's neighbours, in its order
+            forEachTrimmedRow(g, cl.cellStart().data(), ci, l, R * (1 + 1e-6), c.reach, [&](const NeighbourRow& row) {
+                for (int m = row.begin; m < row.end; ++m)
+                {
+                    const int j = cl.sorted()[m];
+                    if (j != int(i) && magSqr(g.minimumImage(x[i] - x[j])) < R * R) reference.push_back(j);
+                }
+            });
+            std::vector<int> found;
+            RowCursor cur;
+            for (bool more = cur.start(rows, cl.cellStart().data(), ci, lf, float(R * (1 + RowCursor::radiusMargin)),
+                                       c.reach);
+                 more; more = cur.next(rows, cl.cellStart().data()))
+                for (int m = cur.m; m < cur.end; ++m)
+                {
+                    const int j = cl.sorted()[m];
+                    const dvec d = g.minimumImage(x[i] - x[j]);
+                    if (j == int(i) || magSqr(d) >= R * R) continue;
+                    found.push_back(j);
+                    struct P { real x, y, z; };
+                    const P A{rel[i][0], rel[i][1], rel[i][2]}, B{rel[std::size_t(j)][0], rel[std::size_t(j)][1], rel[std::size_t(j)][2]};
+                    const rvec r = cur.off.pairVector(A, B, cx[std::size_t(j)]);
+                    worst = std::max(worst, std::sqrt(magSqr(dvec(r) - d)) / R);
+                }
+            orderDiffers += found != reference;
+            neighbours += reference.size();
+            std::vector<int> a = reference, b = found, diff;
+            std::sort(a.begin(), a.end());
+            std::sort(b.begin(), b.end());
+            std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(diff));
+            missed += diff.size();
+            diff.clear();
+            std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(diff));
+            extra += diff.size();
+        }
+        EXPECT_EQ(missed, 0u) << "dimension " << c.dim << ", reach " << c.reach << ", x from " << c.lo.x;
+        EXPECT_EQ(extra, 0u) << "dimension " << c.dim << ", reach " << c.reach << ", x from " << c.lo.x;
+        EXPECT_EQ(orderDiffers, 0u) << "dimension " << c.dim << ", reach " << c.reach << ", x from " << c.lo.x;
+        // Float rounding of cell-relative positions (~1e-8 m here) and offsets, not a shift.
+        EXPECT_LT(worst, 1e-5) << "dimension " << c.dim << ", reach " << c.reach << ", x from " << c.lo.x;
+        EXPECT_GT(neighbours, 1000u);
+        std::cout << "    dimension " << c.dim << ", reach " << c.reach << ", x from " << c.lo.x << ": " << neighbours
+                  << " neighbours, worst pair vector error " << worst << " R" << std::endl;
     }
 }

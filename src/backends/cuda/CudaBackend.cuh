@@ -42,7 +42,7 @@
 #include "solver/SceneParameters.H"
 
 #include "CellList.H"
-#include "RowCursor.cuh"
+#include "RowCursor.H"
 #include "error/error.H"
 #include "ParticleSet.H"
 
@@ -439,7 +439,7 @@ public:
             if (scene.periodic[ax] && std::floor((scene.upper[ax] - scene.lower[ax]) / (R / reach_) * (1 - 1e-12)) < 2 * reach_ + 1)
                 reach_ = 1;
         grid_ = CellGrid(scene.lower, scene.upper, R / reach_, scene.dimension, scene.periodic);
-        fluidRadius_ = std::sqrt(double(pair_.kernel.support2())) * (1 + cudaKernels::radiusMargin);
+        fluidRadius_ = std::sqrt(double(pair_.kernel.support2())) * (1 + RowCursor::radiusMargin);
         nCells_ = grid_.nCells();
         keyBits_ = cudaPrimitives::keyBits(nCells_);
 
@@ -452,7 +452,7 @@ public:
         double boundary2 = double(ljRange2_);
         if constexpr (Friction::enabled)
             for (int p = 0; p < Friction::maxPatches; ++p) boundary2 = std::max(boundary2, double(friction_.range2[p]));
-        boundaryRadius_ = std::sqrt(boundary2) * (1 + cudaKernels::radiusMargin);
+        boundaryRadius_ = std::sqrt(boundary2) * (1 + RowCursor::radiusMargin);
         lj_.upload(lj);
 
         // Static boundary: into its cell order once (the visit then needs no indirection).

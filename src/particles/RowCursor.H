@@ -1,4 +1,4 @@
-// The trimmed-row visit of forEachTrimmedRow (particles/TrimmedRows.H) as a
+// The trimmed-row visit of forEachTrimmedRow (TrimmedRows.H) as a
 // cursor that hands out one contiguous range of candidates at a time, in the
 // same order (rows by dz, then dy; within a row the image below the lower x
 // face, the image above the upper one, then the main range), and in float.
@@ -8,21 +8,19 @@
 // to stop and resume its visit. Why float: the trimming's double arithmetic
 // (sqrt, floor and a division per row, 2 x 25 rows a particle in 3-D) cost
 // more than the pair loop's FP32 work per particle on sm_90. Exactness is kept
-// by the margin on the radius (radiusMargin below): the float rounding of
+// by the margin on the radius (RowCursor::radiusMargin): the float rounding of
 // gap, d^2, R^2 - d^2, w and (l -+ w)/cs is a few ulps of R, far inside it,
 // so every cell that meets the true sphere is still visited; a cell too many
-// only adds candidates that fail the pair loop's r^2 test.
+// only adds candidates that fail the pair loop's r^2 test. SPH_HD: the CUDA
+// back end's kernel uses it, tests/particles checks it against brute force.
 #pragma once
 
 #include "CellGrid.H"
 
+#include <cmath>
+
 namespace sphFoam
 {
-namespace cudaKernels
-{
-//- Relative margin on the trimming radius (float rounding stays ~1e-7 R).
-constexpr double radiusMargin = 1e-5;
-
 //- Pair vector x_A - x_B from cell-relative positions: B in a row dy, dz cells
 //  away, along x cxB + xWrap - cxA cells away.
 struct RowOffset
@@ -61,6 +59,9 @@ struct RowGrid
 
 struct RowCursor
 {
+    //- Relative margin on the trimming radius (float rounding stays ~1e-7 R).
+    static constexpr double radiusMargin = 1e-5;
+
     // The query: its cell, its position relative to the cell's corner, R^2, reach.
     int c[3];
     float l[3];
@@ -170,5 +171,4 @@ private:
         return true;
     }
 };
-} // namespace cudaKernels
 } // namespace sphFoam
