@@ -257,31 +257,45 @@ TEST(NeighbourSearch, rowOffsetsRebuildThePairVector)
 // exactly the brute-force neighbours within R (minimum image on periodic axes),
 // each once, on periodic and walled grids in 2-D and 3-D, with particles outside
 // the box in clamped cells; and it visits fewer candidates than the full rows.
+namespace
+{
+//- Grids for the trimmed visits: periodic and walled, 2-D and 3-D, cells of
+//  R/2 and R/3, one far from the origin.
+struct TrimCase { dvec lo, hi; int dim; std::array<bool, 3> periodic; int reach; };
+const TrimCase trimCases[] = {
+    {dvec(0, 0, 0), dvec(1, 1, 1), 3, {true, true, true}, 2},
+    {dvec(-0.3, 0.1, 0), dvec(0.9, 0.8, 0.7), 3, {false, true, false}, 2},
+    {dvec(0, 0, 0), dvec(1.2, 1, 0.9), 3, {true, false, true}, 3},
+    {dvec(0, 0, -0.1), dvec(2, 0, 1.2), 2, {true, false, false}, 2},
+    {dvec(1000, 0, 0), dvec(1002, 0, 1), 2, {true, false, false}, 2},
+    {dvec(0, 0, 0), dvec(1, 0, 1), 2, {false, false, false}, 3},
+};
+
+//- n uniform points over the box widened by 5 % each side (clamped cells), wrapped.
+std::vector<dvec> randomPoints(const TrimCase& c, const CellGrid& g, std::mt19937& gen, int n)
+{
+    std::uniform_real_distribution<double> u(-0.05, 1.05);
+    std::vector<dvec> x;
+    for (int i = 0; i < n; ++i)
+    {
+        dvec p(c.lo.x + u(gen) * (c.hi.x - c.lo.x), c.dim == 3 ? c.lo.y + u(gen) * (c.hi.y - c.lo.y) : 0.0,
+               c.lo.z + u(gen) * (c.hi.z - c.lo.z));
+        g.wrap(p);
+        x.push_back(p);
+    }
+    return x;
+}
+} // namespace
+
 TEST(NeighbourSearch, trimmedRowsAreExactAndFewer)
 {
-    struct Case { dvec lo, hi; int dim; std::array<bool, 3> periodic; int reach; };
-    const Case cases[] = {
-        {dvec(0, 0, 0), dvec(1, 1, 1), 3, {true, true, true}, 2},
-        {dvec(-0.3, 0.1, 0), dvec(0.9, 0.8, 0.7), 3, {false, true, false}, 2},
-        {dvec(0, 0, 0), dvec(1.2, 1, 0.9), 3, {true, false, true}, 3},
-        {dvec(0, 0, -0.1), dvec(2, 0, 1.2), 2, {true, false, false}, 2},
-        {dvec(0, 0, 0), dvec(1, 0, 1), 2, {false, false, false}, 3},
-    };
     const double R = 0.1;
     std::mt19937 gen(3);
-    for (const Case& c : cases)
+    for (const TrimCase& c : trimCases)
     {
         const CellGrid g(c.lo, c.hi, R / c.reach, c.dim, c.periodic);
         const CellGrid gFull(c.lo, c.hi, R, c.dim, c.periodic);
-        std::uniform_real_distribution<double> u(-0.05, 1.05);
-        std::vector<dvec> x;
-        for (int i = 0; i < 2500; ++i)
-        {
-            dvec p(c.lo.x + u(gen) * (c.hi.x - c.lo.x), c.dim == 3 ? c.lo.y + u(gen) * (c.hi.y - c.lo.y) : 0.0,
-                   c.lo.z + u(gen) * (c.hi.z - c.lo.z));
-            g.wrap(p);
-            x.push_back(p);
-        }
+        const std::vector<dvec> x = randomPoints(c, g, gen, 2500);
         CellList cl, full;
         cl.build(x, g);
         full.build(x, gFull);
@@ -334,30 +348,13 @@ TEST(NeighbourSearch, trimmedRowsAreExactAndFewer)
 // RowCursor.H: random points do not sample that last ulp.
 TEST(NeighbourSearch, rowCursorIsExactInFloat)
 {
-    struct Case { dvec lo, hi; int dim; std::array<bool, 3> periodic; int reach; };
-    const Case cases[] = {
-        {dvec(0, 0, 0), dvec(1, 1, 1), 3, {true, true, true}, 2},
-        {dvec(-0.3, 0.1, 0), dvec(0.9, 0.8, 0.7), 3, {false, true, false}, 2},
-        {dvec(0, 0, 0), dvec(1.2, 1, 0.9), 3, {true, false, true}, 3},
-        {dvec(0, 0, -0.1), dvec(2, 0, 1.2), 2, {true, false, false}, 2},
-        {dvec(1000, 0, 0), dvec(1002, 0, 1), 2, {true, false, false}, 2},   // far from the origin
-        {dvec(0, 0, 0), dvec(1, 0, 1), 2, {false, false, false}, 3},
-    };
     const double R = 0.1;
     std::mt19937 gen(5);
-    for (const Case& c : cases)
+    for (const TrimCase& c : trimCases)
     {
         const CellGrid g(c.lo, c.hi, R / c.reach, c.dim, c.periodic);
         const RowGrid rows(g);
-        std::uniform_real_distribution<double> u(-0.05, 1.05);
-        std::vector<dvec> x;
-        for (int i = 0; i < 2500; ++i)
-        {
-            dvec p(c.lo.x + u(gen) * (c.hi.x - c.lo.x), c.dim == 3 ? c.lo.y + u(gen) * (c.hi.y - c.lo.y) : 0.0,
-                   c.lo.z + u(gen) * (c.hi.z - c.lo.z));
-            g.wrap(p);
-            x.push_back(p);
-        }
+        std::vector<dvec> x = randomPoints(c, g, gen, 2500);
         // Around the first 100 points a shell of 40 at R (1 - 1e-6): a visit
         // that trims a hair too tight misses them.
         std::normal_distribution<double> n01;
