@@ -44,6 +44,8 @@ public:
     static constexpr int fluidPatch = -1;
     //- The patch id of ghost fluid particles (parallel runs: ParallelBackend).
     static constexpr int ghostPatch = -2;
+    //- The patch id of an inlet's buffer particles (OpenBoundaryBackend).
+    static constexpr int inflowPatch = -3;
 
     std::string name;                //!< "fluid", "boundary", ... (for messages)
 

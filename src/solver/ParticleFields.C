@@ -32,6 +32,10 @@ io::FieldSet fluidFields(const ParticleSet& fluid)
     f.scalars["p"] = convert<double>(fluid.p);
     f.scalars["mass"] = convert<double>(fluid.mass);
     f.labels["id"] = ids(fluid);
+    // An inlet's buffer particles are marked (restarts keep them imposed);
+    // a fluid without them writes no patch field.
+    for (const int p : fluid.patch)
+        if (p != ParticleSet::fluidPatch) { f.labels["patch"] = fluid.patch; break; }
     return f;
 }
 
@@ -69,6 +73,15 @@ ParticleSet readParticles(const std::filesystem::path& caseDir, const std::strin
         s.rho = convert<real>(f.scalars.at("rho"));
         s.mass = convert<real>(f.scalars.at("mass"));
         if (f.scalars.count("p")) s.p = convert<real>(f.scalars.at("p"));
+        if (f.labels.count("patch"))
+        {
+            s.patch = f.labels.at("patch");
+            for (std::size_t i = 0; i < n; ++i)
+                if (s.patch[i] != ParticleSet::fluidPatch && s.patch[i] != ParticleSet::inflowPatch)
+                    throw FatalError(where + "/patch: particle " + std::to_string(s.id[i]) + " has patch "
+                                     + std::to_string(s.patch[i]) + ": a fluid particle's is -1 (free) or -3 (an "
+                                     + "inlet's buffer)");
+        }
         for (std::size_t i = 0; i < n; ++i)
             if (!(s.rho[i] > 0) || !(s.mass[i] > 0))
                 throw FatalError(where + ": particle " + std::to_string(s.id[i]) + " has a non-positive or invalid "

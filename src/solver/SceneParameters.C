@@ -157,6 +157,61 @@ void SceneParameters::readBoundaries(const Dictionary& b, const std::vector<std:
             p.fatalExpects("friction", "a sub-dictionary { Crough 0.004; }");
         patches.push_back(patch);
     }
+    readOpenBoundaries(b, names);
+}
+
+void SceneParameters::readOpenBoundaries(const Dictionary& b, const std::vector<std::string>& names)
+{
+    // Entries that are not patches but say `type inlet` or `type outlet`; other
+    // sub-dictionaries (an #include'd design) are left alone.
+    hasInlet = hasOutlet = false;
+    std::string inletName, outletName;
+    for (const std::string& key : b.toc())
+    {
+        if (!b.isDict(key) || std::find(names.begin(), names.end(), key) != names.end()) continue;
+        const Dictionary& d = b.subDict(key);
+        if (!d.found("type")) continue;
+        const std::string type = d.getWord("type", {"inlet", "outlet", "lennardJones"});
+        if (type == "lennardJones")
+        {
+            std::string made;
+            for (const auto& n : names) made += " " + n;
+            b.fatal(key, "is a lennardJones patch but constant/domain has no patch of that name (blockParticles made:"
+                         + (made.empty() ? std::string(" none") : made) + ")");
+        }
+        if (type == "outlet")
+        {
+            if (hasOutlet) b.fatal(key, "is a second outlet (the first is '" + outletName + "'): one outlet a case");
+            hasOutlet = true;
+            outletName = key;
+            outlet.x = d.get<double>("x");
+            continue;
+        }
+        if (hasInlet) b.fatal(key, "is a second inlet (the first is '" + inletName + "'): one inlet a case");
+        hasInlet = true;
+        inletName = key;
+        inlet.x = d.get<double>("x");
+        inlet.zMin = d.get<double>("zMin");
+        inlet.zMax = d.get<double>("zMax");
+        if (!(inlet.zMax - inlet.zMin >= dx))
+            d.fatalExpects("zMax", "a level at least dx (" + std::to_string(dx) + " m) above zMin (one layer)");
+        if (dimension == 3)
+        {
+            inlet.yMin = d.get<double>("yMin");
+            inlet.yMax = d.get<double>("yMax");
+            if (!(inlet.yMax - inlet.yMin >= dx))
+                d.fatalExpects("yMax", "a side at least dx (" + std::to_string(dx) + " m) beyond yMin");
+        }
+        inlet.velocity = d.getCheck<double>("velocity", positive, "a positive inflow velocity along +x (m/s), q/depth");
+    }
+    if (periodic[0] && openBoundaries())
+        b.fatal(hasInlet ? inletName : outletName, "is an open boundary across x, but the domain is periodic in x "
+                                                   "(constant/domain): an inlet/outlet channel is not periodic");
+    if (hasInlet && relaxDuration > 0)
+        b.fatal(inletName, "is an inlet, which imposes its buffer's velocity: the damped start (sphSchemes' "
+                           "relaxation) would damp it too; remove one of them");
+    if (hasInlet && hasOutlet && !(outlet.x > inlet.x))
+        b.subDict(outletName).fatalExpects("x", "a plane downstream of the inlet's (x > " + std::to_string(inlet.x) + ")");
 }
 
 void SceneParameters::readDomain(const Dictionary& d)

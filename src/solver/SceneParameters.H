@@ -2,7 +2,8 @@
 //   system/sphSchemes             kernel, hdx, integrator, viscosity, densityDiffusion, CFL, backend
 //   constant/transportProperties  rho0, cs, gamma
 //   constant/g                    gravity vector
-//   constant/boundaryProperties   per patch: type lennardJones (d0 p1 p2 r0)
+//   constant/boundaryProperties   per patch: type lennardJones (d0 p1 p2 r0);
+//                                 an inlet and an outlet (type inlet | outlet, no particles)
 //   constant/domain               written by blockParticles: dimension, dx, dxc, box, periodic
 // Plain host data; the back ends turn it into the SPH_HD term structs.
 #pragma once
@@ -29,6 +30,27 @@ struct BoundaryPatch
     bool friction = false;
     double Crough = 0;
     std::string frictionRange = "lennardJones";   //!< lennardJones (within r0) | kernel (within the support)
+};
+
+//- An inflow boundary (constant/boundaryProperties, `type inlet`): a buffer of
+//  imposed particles upstream of the plane x = const, moving at velocity along
+//  +x on the fluid lattice, layers from zMin to zMax (as a fluid box's: the
+//  first at zMin + dx/2) and, in 3-D, yMin to yMax. A buffer particle that
+//  crosses the plane becomes fluid and a new one takes its place upstream
+//  (OpenBoundaryBackend). Its density is hydrostatic below zMax.
+struct InletParameters
+{
+    double x = 0;
+    double zMin = 0, zMax = 0;
+    double yMin = 0, yMax = 0;   //!< 3-D only
+    double velocity = 0;         //!< m/s along +x
+};
+
+//- An outflow boundary (`type outlet`): fluid particles past the plane x =
+//  const leave the run.
+struct OutletParameters
+{
+    double x = 0;
 };
 
 struct SceneParameters
@@ -64,6 +86,10 @@ struct SceneParameters
     dvec g{0, 0, -9.81};
 
     std::vector<BoundaryPatch> patches;
+    bool hasInlet = false, hasOutlet = false;
+    InletParameters inlet;
+    OutletParameters outlet;
+    bool openBoundaries() const { return hasInlet || hasOutlet; }
 
     double h() const { return hdx * dx; }
     //- Kernel support radius in units of h for the chosen kernel.
@@ -84,9 +110,11 @@ struct SceneParameters
     //- Read only the physical constants (transportProperties, g) - for blockParticles.
     void readTransport(const std::filesystem::path& caseDir);
     void readSchemes(const Dictionary& sphSchemes);
-    //- The patches named (in constant/domain's order, = the boundary particles' patch ids).
+    //- The patches named (in constant/domain's order, = the boundary particles'
+    //  patch ids), and the inlet and outlet (entries of type inlet | outlet).
     void readBoundaries(const Dictionary& boundaryProperties, const std::vector<std::string>& names);
     void readDomain(const Dictionary& domain);
+    void readOpenBoundaries(const Dictionary& boundaryProperties, const std::vector<std::string>& names);
 };
 
 //- Read constant/g: OpenFOAM's uniformDimensionedVectorField (`value (0 0 -9.81);`).

@@ -1,6 +1,7 @@
 #include "SphRun.H"
 
 #include "Integrator.H"
+#include "OpenBoundaryBackend.H"
 #include "FunctionObject.H"
 #include "ParticleFields.H"
 #include "RunTimeGuards.H"
@@ -49,6 +50,11 @@ void printScene(const SceneParameters& s, const Backend& b, const Integrator& in
     for (int a = 0; a < 3; ++a) if (s.periodic[a]) { std::cout << " " << axes[a]; any = true; }
     if (!any) std::cout << " none";
     std::cout << "\n";
+    if (s.hasInlet)
+        std::cout << "    inlet at x = " << s.inlet.x << " m: " << s.inlet.velocity << " m/s, layers z " << s.inlet.zMin
+                  << " to " << s.inlet.zMax << " m (q = " << s.inlet.velocity * (s.inlet.zMax - s.inlet.zMin)
+                  << " m^2/s), a buffer of " << OpenBoundaryBackend::bufferColumnsFor(s) << " columns upstream\n";
+    if (s.hasOutlet) std::cout << "    outlet at x = " << s.outlet.x << " m: the fluid past it leaves\n";
     for (const auto& p : s.patches)
     {
         std::cout << "    patch " << p.name << ": " << p.type << " d0 " << p.d0 << " p1 " << p.p1 << " p2 " << p.p2
@@ -90,7 +96,9 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunO
     if (fluid.empty()) throw FatalError((caseDir / start).string() + ": no fluid particles");
 
     auto integrator = Integrator::New(scene.integrator, scene.verletEulerInterval);
-    std::unique_ptr<Backend> backend = factory(scene, fluid, boundary);
+    std::unique_ptr<Backend> backend = scene.openBoundaries()
+                                     ? std::make_unique<OpenBoundaryBackend>(scene, fluid, boundary, factory)
+                                     : factory(scene, fluid, boundary);
     printScene(scene, *backend, *integrator, fluid.size(), boundary.size());
 
     RunSummary summary;

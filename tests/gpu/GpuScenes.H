@@ -1,5 +1,6 @@
-// Small scenes built in code for the CPU-vs-GPU comparisons: a 2-D dam break,
-// a hydrostatic tank, a periodic channel with a friction bed, and a jittered
+// Small scenes built in code for the CPU-vs-GPU comparisons (and the CPU
+// back end's own tests): a 2-D dam break, a hydrostatic tank, a periodic
+// channel with a friction bed, an inflow/outflow channel, and a jittered
 // random state for any instantiation. Fluid densities start hydrostatic.
 #pragma once
 
@@ -154,6 +155,30 @@ inline Scene periodicChannel2D(double dx = 0.01)
     // last float ulp (FMA contraction on the GPU, not in g++) switches a pair or
     // the friction on or off; off the lattice both back ends see the same pairs.
     addBlock(c.fluid, s, dvec(0, 0, 0.5 * dx), dvec(0.4, 0, 0.1 + 0.5 * dx), 0.1 + 0.5 * dx, 0.1, 0, rvec(1, 0, 0), 7u);
+    return c;
+}
+
+//- 2-D inflow/outflow channel: an inlet at x = 0 feeding 10 layers at 1 m/s
+//  (q = 0.1 m^2/s), the outlet at x = 0.3 m, a friction bed under both (the
+//  buffer of OpenBoundaryBackend upstream of x = 0), gravity tilted by 0.01.
+inline Scene inflowChannel2D(double dx = 0.01)
+{
+    Scene c;
+    SceneParameters& s = c.scene;
+    s = baseScene(2, dx);
+    s.lower = dvec(-0.1, 0, 0);
+    s.upper = dvec(0.4, 0, 0.3);
+    s.g = dvec(9.81 * 0.01, 0, -9.81 * std::sqrt(1 - 1e-4));
+    addPatch(s, "bed", 9.81 * 0.1 * 2, true, 0.004);
+    addLine(c.boundary, dvec(-0.1, 0, 0), dvec(0.4, 0, 0), s.dxc, 0);
+    s.hasInlet = s.hasOutlet = true;
+    s.inlet.x = 0;
+    s.inlet.zMin = 0.5 * dx;
+    s.inlet.zMax = 0.1 + 0.5 * dx;
+    s.inlet.velocity = 1;
+    s.outlet.x = 0.3;
+    // Jittered as periodicChannel2D (the buffer itself is an exact lattice).
+    addBlock(c.fluid, s, dvec(0, 0, 0.5 * dx), dvec(0.3, 0, 0.1 + 0.5 * dx), 0.1 + 0.5 * dx, 0.1, 0, rvec(1, 0, 0), 7u);
     return c;
 }
 

@@ -17,6 +17,7 @@
 
 #include "solver/Backend.H"
 #include "solver/Integrator.H"
+#include "solver/OpenBoundaryBackend.H"
 
 #include <gtest/gtest.h>
 
@@ -47,11 +48,17 @@ double relative(double a, double b)
 }
 
 //- Run both back ends in lockstep and compare.
+//  A scene with an inlet or outlet runs each back end inside an
+//  OpenBoundaryBackend (the particles come and go at the same steps).
 Differences compare(const Scene& c, int steps, const std::string& integrator = "tvdRK3", double relax = 0)
 {
     if (cudaDeviceCount() == 0) throw std::runtime_error("no CUDA device");
-    auto cpu = makeCpuBackend(c.scene, c.fluid, c.boundary);
-    auto gpu = makeCudaBackend(c.scene, c.fluid, c.boundary);
+    auto make = [&](const BackendFactory& f) -> std::unique_ptr<Backend> {
+        if (c.scene.openBoundaries()) return std::make_unique<OpenBoundaryBackend>(c.scene, c.fluid, c.boundary, f);
+        return f(c.scene, c.fluid, c.boundary);
+    };
+    auto cpu = make(makeCpuBackend);
+    auto gpu = make(makeCudaBackend);
     auto ic = Integrator::New(integrator, c.scene.verletEulerInterval);
     auto ig = Integrator::New(integrator, c.scene.verletEulerInterval);
 
@@ -62,6 +69,8 @@ Differences compare(const Scene& c, int steps, const std::string& integrator = "
     for (int step = 0; step < steps; ++step)
     {
         if (step > 0 && step % c.scene.reorderInterval == 0) { cpu->reorder(); gpu->reorder(); }
+        cpu->beginStep();
+        gpu->beginStep();
         const StepLimits lc = ic->advance(*cpu, [dt](const StepLimits&) { return dt; });
         const StepLimits lg = ig->advance(*gpu, [dt](const StepLimits&) { return dt; });
         d.limits = std::max({d.limits, relative(lc.maxAcc, lg.maxAcc), relative(lc.maxMu, lg.maxMu),
@@ -173,6 +182,16 @@ TEST_F(CudaVsCpu, periodicChannelWithFriction)
     // one first-layer particle for the run would move it ~1e-2 dx.
     const Scene c = periodicChannel2D();
     const Differences d = compare(c, 200);
+    expectAgreement(d, 1e-5);
+}
+
+TEST_F(CudaVsCpu, inflowChannel)
+{
+    // 500 steps (~0.05 s at 1 m/s): 5 columns of the inlet's buffer become
+    // fluid and the fluid past the outlet leaves, at the same steps on both;
+    // the buffer particles' rates are zeroed on both (they move rigidly).
+    const Scene c = inflowChannel2D();
+    const Differences d = compare(c, 500);
     expectAgreement(d, 1e-5);
 }
 

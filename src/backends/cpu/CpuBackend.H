@@ -301,11 +301,15 @@ private:
         if constexpr (Friction::enabled)
             if (touched) acc += friction_.acceleration(v, touched);
 
-        acc_[i] = acc;
-        drho_[i] = rates.drho;
+        // An inlet's buffer particle moves as imposed (no rates: every update
+        // rule then keeps its velocity and density).
+        const int patch = fluid_.patch[i];
+        const bool imposed = patch == ParticleSet::inflowPatch;
+        acc_[i] = imposed ? rvec(0, 0, 0) : acc;
+        drho_[i] = imposed ? real(0) : rates.drho;
         // A ghost (parallel runs) lacks the neighbours beyond the halo: its
         // rates are not used and must not limit the step.
-        if (fluid_.patch[i] == ParticleSet::ghostPatch) return;
+        if (patch == ParticleSet::ghostPatch) return;
         local.maxAcc = std::max(local.maxAcc, double(magSqr(acc)));
         local.maxMu = std::max(local.maxMu, double(rates.muMax));
         local.maxSpeed = std::max(local.maxSpeed, double(magSqr(v)));

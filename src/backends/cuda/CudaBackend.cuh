@@ -37,6 +37,7 @@
 
 #include "CudaPrimitives.H"
 #include "DeviceArray.H"
+#include "TaggedId.H"
 
 #include "solver/Backend.H"
 #include "solver/SceneParameters.H"
@@ -202,7 +203,7 @@ struct EvaluateArgs
     const int* cellStart;        //!< fluid cells (this evaluation)
     const int* sorted;           //!< fluid indices in cell order
     const dvec* x;               //!< by particle index
-    const std::int64_t* id;      //!< by particle index; < 0: a ghost (parallel runs)
+    const std::int64_t* id;      //!< by particle index, tagged (encodeId)
     const real4* pos;            //!< by sorted position (cellRelative)
     const PackedPoint* points;   //!< by sorted position
     int nBoundary;
@@ -313,11 +314,15 @@ __global__ void SPH_EVALUATE_BOUNDS evaluateKernel(const EvaluateArgs<Pair, Fric
         if constexpr (Friction::enabled)
             if (touched) acc += a.friction.acceleration(A.v, touched);
 
-        a.acc[i] = acc;
-        a.drho[i] = rates.drho;
+        // An inlet's buffer particle moves as imposed: no rates
+        // (CpuBackend::finishParticle does the same).
+        const std::int64_t tag = a.id[i];
+        const bool imposed = tag >= inflowIdBit;
+        a.acc[i] = imposed ? rvec(0, 0, 0) : acc;
+        a.drho[i] = imposed ? real(0) : rates.drho;
         // A ghost lacks the neighbours beyond the halo: it must not limit the
         // step (CpuBackend::finishParticle does the same).
-        if (a.id[i] >= 0)
+        if (tag >= 0)
         {
             l.acc2 = magSqr(acc);
             l.mu = rates.muMax;
@@ -487,11 +492,9 @@ public:
         U_.upload(fluid.U);
         rho_.upload(fluid.rho);
         mass_.upload(fluid.mass);
-        // Ghosts (ParticleSet::ghostPatch, parallel runs) travel as id -(id + 1):
-        // the one per-particle flag the limits need, without an array of its own.
-        std::vector<std::int64_t> ids = fluid.id;
-        for (std::size_t i = 0; i < ids.size(); ++i)
-            if (fluid.patch[i] == ParticleSet::ghostPatch) ids[i] = -ids[i] - 1;
+        // The ghost and inflow flags travel in the id (encodeId): no array of their own.
+        std::vector<std::int64_t> ids(fluid.size());
+        for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = encodeId(fluid.id[i], fluid.patch[i]);
         id_.upload(ids);
         const std::size_t n = std::size_t(n_);
         d0_.resize(n); v0_.resize(n); rho0_.resize(n);
@@ -708,9 +711,8 @@ public:
         for (std::size_t i = 0; i < out.rho.size(); ++i) out.p[i] = eos_.pressure(out.rho[i]);
         mass_.download(out.mass);
         id_.download(out.id);
-        out.patch.assign(std::size_t(n_), ParticleSet::fluidPatch);
-        for (std::size_t i = 0; i < out.id.size(); ++i)
-            if (out.id[i] < 0) { out.id[i] = -out.id[i] - 1; out.patch[i] = ParticleSet::ghostPatch; }
+        out.patch.resize(std::size_t(n_));
+        for (std::size_t i = 0; i < out.id.size(); ++i) decodeId(out.id[i], out.patch[i]);
     }
 
     //- x, U, rho from the host, in download()'s order (a parallel run's ghost refresh).

@@ -57,6 +57,9 @@ ParallelBackend::ParallelBackend(const SceneParameters& scene, const Decompositi
     : scene_(scene), decomposition_(decomposition), boundary_(boundary), localFactory_(std::move(localFactory)),
       rank_(mpi::rank()), scratch_("fluid")
 {
+    if (scene.openBoundaries())
+        throw FatalError("sphFoam -parallel: an inlet or outlet (constant/boundaryProperties) does not run in parallel "
+                         "yet: run the case serially");
     if (scene.integrator == "verlet")
         throw FatalError("sphFoam -parallel: integrator verlet is not supported in parallel yet (its previous "
                          "velocity does not migrate between ranks): use tvdRK3 or symplectic in system/sphSchemes");

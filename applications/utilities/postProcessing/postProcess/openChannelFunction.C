@@ -14,10 +14,48 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 namespace
 {
 using namespace sphFoam;
+
+struct Reach
+{
+    double x0, x1;
+    bool whole;   //!< the whole domain: nothing filtered
+};
+
+//- -reach 'x0 x1', else the default for the case (see postProcess -help).
+Reach reachOf(const ArgList& args, const SceneParameters& s)
+{
+    if (args.found("reach"))
+    {
+        std::istringstream is(args.option("reach"));
+        Reach r{0, 0, false};
+        std::string rest;
+        if (!(is >> r.x0 >> r.x1) || (is >> rest) || !(r.x1 > r.x0))
+            throw FatalError("postProcess -reach '" + args.option("reach") + "': expected two positions 'x0 x1' (m) "
+                             "with x0 < x1");
+        return r;
+    }
+    if (s.hasInlet && s.hasOutlet)
+    {
+        const double L = s.outlet.x - s.inlet.x;
+        return Reach{s.inlet.x + 0.25 * L, s.outlet.x - 0.1 * L, false};
+    }
+    return Reach{s.lower.x, s.upper.x, true};
+}
+
+//- The fluid particles within the reach (an inlet's buffer never counts).
+ParticleSet inReach(const ParticleSet& f, const Reach& r)
+{
+    ParticleSet out(f.name);
+    for (std::size_t i = 0; i < f.size(); ++i)
+        if (f.patch[i] == ParticleSet::fluidPatch && (r.whole || (f.x[i].x >= r.x0 && f.x[i].x < r.x1)))
+            out.push_back(f.particle(i));
+    return out;
+}
 
 OpenChannelInputs channelInputs(const SceneParameters& s)
 {
@@ -66,12 +104,16 @@ int postProcessFunctions::openChannel(const ArgList& args)
 {
     const auto caseDir = args.caseDir();
     const SceneParameters scene = SceneParameters::read(caseDir);
-    const OpenChannelInputs in = channelInputs(scene);
+    OpenChannelInputs in = channelInputs(scene);
+    const Reach reach = reachOf(args, scene);
+    if (!reach.whole) in.length = reach.x1 - reach.x0;
 
     const auto times = selectedTimes(args, caseDir);
 
     std::cout << "openChannel: S0 " << in.S0 << ", dx " << in.dx << ", alpha " << in.alpha << ", L "
-              << in.length << " m, C_rough " << in.Crough << "\n\n"
+              << in.length << " m";
+    if (!reach.whole) std::cout << " (the reach x = " << reach.x0 << " to " << reach.x1 << " m)";
+    std::cout << ", C_rough " << in.Crough << "\n\n"
               << std::setw(10) << "Time" << std::setw(10) << "H" << std::setw(10) << "q" << std::setw(10)
               << "V" << std::setw(10) << "n" << std::setw(10) << "a/v*" << std::setw(10) << "Ce"
               << std::setw(12) << "logLawRms" << std::endl;
@@ -91,7 +133,7 @@ int postProcessFunctions::openChannel(const ArgList& args)
         const real w = real(1) / real(times.size());
         for (const auto& t : times)
         {
-            ParticleSet f = readParticles(caseDir, t.name, "fluid");
+            const ParticleSet f = inReach(readParticles(caseDir, t.name, "fluid"), reach);
             for (std::size_t i = 0; i < f.size(); ++i)
                 all.push_back(f.x[i], f.U[i], f.rho[i], f.p[i], f.mass[i] * w, f.patch[i], f.id[i]);
         }
@@ -105,7 +147,7 @@ int postProcessFunctions::openChannel(const ArgList& args)
     for (const auto& t : times)
     {
         if (args.dryRun()) { std::cout << std::setw(10) << t.name << "  (dry run)\n"; continue; }
-        const ParticleSet fluid = readParticles(caseDir, t.name, "fluid");
+        const ParticleSet fluid = inReach(readParticles(caseDir, t.name, "fluid"), reach);
         const OpenChannelResult r = analyseOpenChannel(fluid, in);
         writeOpenChannel(caseDir, t.name, r);
         report(t.name, r);

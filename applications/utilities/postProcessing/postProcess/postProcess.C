@@ -40,6 +40,9 @@ int main(int argc, char** argv)
             args.addOption("func", "name", "function to run: " + names);
             args.addBoolOption("average", "openChannel: analyse the selected times together (a time average: each "
                                           "snapshot's particles weighted 1/K), written under the last time");
+            args.addOption("reach", "'x0 x1'", "openChannel: analyse the particles with x0 <= x < x1 (default: the "
+                                               "whole domain of a periodic channel; from a quarter of the way to the "
+                                               "outlet to 10 % before it for an inlet/outlet channel)");
             args.addOption("columnWidth", "a", "damBreakFront: the column's width (m; default: the initial front + dx/2)");
             args.addOption("reference", "file", "damBreakFront: T,Z reference CSV (default: etc/validation/martinMoyce1952.csv)");
             args.addOption("margin", "m", "hydrostaticPressure: compare particles this far from walls, bed and surface (default 5 dx)");

@@ -1,0 +1,164 @@
+#include "OpenBoundaryBackend.H"
+
+#include "error/error.H"
+#include "sph/eos/Tait.H"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+namespace sphFoam
+{
+int OpenBoundaryBackend::bufferColumnsFor(const SceneParameters& scene)
+{
+    return int(std::ceil(scene.interactionRadius() / scene.dx - 1e-9)) + 2;
+}
+
+ParticleSet OpenBoundaryBackend::inletBuffer(const SceneParameters& scene, int columns, std::int64_t firstId)
+{
+    const InletParameters& in = scene.inlet;
+    const double dx = scene.dx;
+    auto layers = [&](double lo, double hi) { return long(std::floor((hi - lo) / dx + 1e-9)); };
+    const long nz = layers(in.zMin, in.zMax);
+    const long ny = scene.dimension == 3 ? layers(in.yMin, in.yMax) : 1;
+    const TaitEquationOfState eos(scene.rho0, scene.cs, scene.gamma);
+    const real mass = real(scene.rho0 * std::pow(dx, scene.dimension));
+    ParticleSet buffer("fluid");
+    buffer.reserve(std::size_t(columns * ny * nz));
+    std::int64_t id = firstId;
+    for (long k = 0; k < nz; ++k)
+        for (long j = 0; j < ny; ++j)
+            for (int c = 0; c < columns; ++c)
+            {
+                const double z = in.zMin + (double(k) + 0.5) * dx;
+                const double y = scene.dimension == 3 ? in.yMin + (double(j) + 0.5) * dx : 0.0;
+                // Hydrostatic below zMax, as a fluid box's default free surface.
+                const double p = std::max(0.0, scene.rho0 * -scene.g.z * (in.zMax - z));
+                buffer.push_back(dvec(in.x - (c + 0.5) * dx, y, z), rvec(real(in.velocity), 0, 0),
+                                 real(eos.density(p)), real(p), mass, ParticleSet::inflowPatch, id++);
+            }
+    return buffer;
+}
+
+OpenBoundaryBackend::OpenBoundaryBackend(const SceneParameters& scene, ParticleSet fluid, const ParticleSet& boundary,
+                                         BackendFactory localFactory)
+    : scene_(scene), boundary_(boundary), localFactory_(std::move(localFactory))
+{
+    if (scene.integrator == "verlet")
+        throw FatalError("system/sphSchemes: integrator verlet cannot run with an inlet or outlet (its previous "
+                         "velocity does not survive the particles coming and going): use tvdRK3 or symplectic");
+    const double R = scene.interactionRadius();
+    if (scene.hasOutlet && scene.upper.x < scene.outlet.x + R)
+        throw FatalError("constant/boundaryProperties: the outlet at x = " + std::to_string(scene.outlet.x)
+                         + " needs the domain to reach the interaction radius beyond it (upper x >= "
+                         + std::to_string(scene.outlet.x + R) + "; the domain ends at " + std::to_string(scene.upper.x)
+                         + "): extend blockParticlesDict's domain");
+    bool hasBuffer = false;
+    for (std::size_t i = 0; i < fluid.size(); ++i)
+    {
+        nextId_ = std::max(nextId_, fluid.id[i] + 1);
+        if (fluid.patch[i] == ParticleSet::inflowPatch) hasBuffer = true;
+    }
+    if (hasBuffer && !scene.hasInlet)
+        throw FatalError("the fluid has inlet buffer particles (patch -3) but constant/boundaryProperties has no "
+                         "inlet: give the inlet back, or restart from a time without them");
+    if (scene.hasInlet)
+    {
+        nb_ = bufferColumnsFor(scene);
+        const double back = scene.inlet.x - nb_ * scene.dx;
+        if (scene.lower.x > back)
+            throw FatalError("constant/boundaryProperties: the inlet at x = " + std::to_string(scene.inlet.x)
+                             + " needs its buffer of " + std::to_string(nb_) + " columns (to x = " + std::to_string(back)
+                             + ") inside the domain, which starts at x = " + std::to_string(scene.lower.x)
+                             + ": extend blockParticlesDict's domain upstream");
+        if (!hasBuffer)
+        {
+            // A fresh start: the fluid must leave the buffer's place empty.
+            const InletParameters& in = scene.inlet;
+            for (std::size_t i = 0; i < fluid.size(); ++i)
+                if (fluid.x[i].x < in.x && fluid.x[i].x > back && fluid.x[i].z > in.zMin && fluid.x[i].z < in.zMax)
+                    throw FatalError("fluid particle " + std::to_string(fluid.id[i]) + " at x = "
+                                     + std::to_string(fluid.x[i].x) + " lies in the inlet's buffer (x from "
+                                     + std::to_string(back) + " to " + std::to_string(in.x)
+                                     + "): start the fluid blocks at the inlet plane");
+            const ParticleSet buffer = inletBuffer(scene, nb_, nextId_);
+            for (std::size_t i = 0; i < buffer.size(); ++i) fluid.push_back(buffer.particle(i));
+            nextId_ += std::int64_t(buffer.size());
+        }
+    }
+    local_ = localFactory_(scene_, fluid, boundary_);
+}
+
+OpenBoundaryBackend::~OpenBoundaryBackend()
+{
+    if (steps_ == 0) return;   // a dry run, or a failed start
+    std::cout << "Open boundaries: " << entered_ << " particles came in through the inlet, " << left_
+              << " left through the outlet; " << rebuilds_ << " rebuilds in " << steps_ << " steps" << std::endl;
+}
+
+StepLimits OpenBoundaryBackend::evaluate()
+{
+    const StepLimits l = local_->evaluate();
+    if (firstOfStep_) maxSpeed_ = l.maxSpeed;
+    firstOfStep_ = false;
+    return l;
+}
+
+unsigned long long OpenBoundaryBackend::takeUnreportedPairs()
+{
+    const unsigned long long p = unreported_ + local_->takeUnreportedPairs();
+    unreported_ = 0;
+    return p;
+}
+
+void OpenBoundaryBackend::verletStep(double, bool)
+{
+    throw FatalError("OpenBoundaryBackend: verlet is not supported with an inlet or outlet");
+}
+
+void OpenBoundaryBackend::beginStep()
+{
+    firstOfStep_ = true;
+    if (dt_ == 0) return;   // before the first step
+    ++steps_;
+    travel_ += std::max(maxSpeed_, scene_.hasInlet ? scene_.inlet.velocity : 0.0) * dt_;
+    if (travel_ >= scene_.dx) rebuild();
+}
+
+void OpenBoundaryBackend::rebuild()
+{
+    travel_ = 0;
+    ++rebuilds_;
+    ParticleSet now;
+    local_->download(now);
+    ParticleSet next(now.name);
+    next.reserve(now.size() + now.size() / 16);
+    const double shift = nb_ * scene_.dx;
+    for (std::size_t i = 0; i < now.size(); ++i)
+    {
+        Particle q = now.particle(i);
+        if (q.patch == ParticleSet::inflowPatch)
+        {
+            if (q.x.x >= scene_.inlet.x)
+            {
+                // Into the channel; a new buffer particle on the same lattice line.
+                Particle fresh = q;
+                fresh.x.x -= shift;
+                fresh.id = nextId_++;
+                next.push_back(fresh);
+                q.patch = ParticleSet::fluidPatch;
+                ++entered_;
+            }
+        }
+        else if (scene_.hasOutlet && q.x.x > scene_.outlet.x)
+        {
+            ++left_;
+            continue;
+        }
+        next.push_back(q);
+    }
+    unreported_ += local_->takeUnreportedPairs();
+    local_.reset();   // the device memory free before the next is made
+    local_ = localFactory_(scene_, next, boundary_);
+}
+} // namespace sphFoam

@@ -1,0 +1,86 @@
+// An inlet and an outlet around any back end (the paper's channel: inflow of
+// a given q upstream, free outflow downstream; physics.md §5).
+//
+// Inlet: a buffer of imposed particles (ParticleSet::inflowPatch) on the fluid
+// lattice, columns at x_in - (j + 1/2) dx for j < nb, nb dx >= the interaction
+// radius R + 2 dx, layers as a fluid box from zMin to zMax, moving at the
+// inflow velocity with a hydrostatic density. The back ends zero their rates,
+// so every integrator moves them rigidly; to the fluid beside the inlet they
+// are neighbours like any other, so the kernel support is full there.
+// Outlet: fluid particles past x_out leave the run.
+//
+// Both act at a rebuild between steps: a buffer particle past x_in becomes
+// fluid (keeping U and rho) and a new one appears nb dx upstream of it, on the
+// same lattice line; the fluid past x_out is removed; the local back end is
+// made again from the new set (its factory, as ParallelBackend does). A
+// rebuild comes when the fastest particle may have moved dx since the last:
+// the buffer then still covers R + dx upstream of x_in, and no fluid particle
+// lies more than ~dx past x_out (the domain must reach R beyond it).
+// Verlet is refused: its previous velocity does not survive a rebuild.
+#pragma once
+
+#include "Backend.H"
+#include "SceneParameters.H"
+#include "SphRun.H"
+
+#include "ParticleSet.H"
+
+#include <memory>
+
+namespace sphFoam
+{
+class OpenBoundaryBackend final : public Backend
+{
+public:
+    //- fluid: the start's particles; on a fresh start (no buffer particles
+    //  among them) the inlet's buffer is filled here.
+    OpenBoundaryBackend(const SceneParameters& scene, ParticleSet fluid, const ParticleSet& boundary,
+                        BackendFactory localFactory);
+    //- Logs how many particles came in and went out.
+    ~OpenBoundaryBackend() override;
+
+    std::string name() const override { return local_->name(); }
+    StepLimits evaluate() override;
+    void evaluateRates() override { local_->evaluateRates(); }
+    unsigned long long takeUnreportedPairs() override;
+    void saveState() override { local_->saveState(); }
+    void rk3Stage(double c, double dt) override { dt_ = dt; local_->rk3Stage(c, dt); }
+    void symplecticPredict(double dt) override { dt_ = dt; local_->symplecticPredict(dt); }
+    void symplecticCorrect(double dt) override { local_->symplecticCorrect(dt); }
+    void verletStep(double dt, bool euler) override;
+    void scaleVelocity(double factor) override { local_->scaleVelocity(factor); }
+    void reorder() override { local_->reorder(); }
+    void download(ParticleSet& fluid) override { local_->download(fluid); }
+    void upload(const ParticleSet& fluid) override { local_->upload(fluid); }
+    std::size_t countOutside() const override { return local_->countOutside(); }
+    //- Rebuilds when due (see above).
+    void beginStep() override;
+
+    //- Columns of the inlet's buffer.
+    int bufferColumns() const { return nb_; }
+    long entered() const { return entered_; }
+    long left() const { return left_; }
+    long rebuilds() const { return rebuilds_; }
+
+    //- The inlet's buffer particles of a fresh start (ids from firstId on).
+    static ParticleSet inletBuffer(const SceneParameters& scene, int columns, std::int64_t firstId);
+    //- Columns of the buffer: nb dx >= R + 2 dx.
+    static int bufferColumnsFor(const SceneParameters& scene);
+
+private:
+    void rebuild();
+
+    SceneParameters scene_;
+    ParticleSet boundary_;
+    BackendFactory localFactory_;
+    std::unique_ptr<Backend> local_;
+    int nb_ = 0;
+    std::int64_t nextId_ = 0;
+    double dt_ = 0;           //!< of the last step
+    double maxSpeed_ = 0;     //!< of the last step's first evaluation
+    double travel_ = 0;       //!< bound of any particle's displacement since the last rebuild
+    unsigned long long unreported_ = 0;   //!< pairs of back ends made again
+    long entered_ = 0, left_ = 0, rebuilds_ = 0, steps_ = 0;
+    bool firstOfStep_ = true;
+};
+} // namespace sphFoam
