@@ -71,6 +71,7 @@ std::set<std::string> snapshot(const fs::path& dir)
 
 const char* tank = "validation/hydrostaticTank2D";
 const char* channel = "openChannel/periodicChannel2D";
+const char* inflowChannel = "openChannel/inflowChannel2D";   // an inlet at x = 0, the outlet at x = 12
 const char* damBreak = "damBreak/damBreak2D";   // system/decomposeParDict: 2 subdomains, balanced along x
 
 //- decomposePar run on the case first (for the classes reconstructPar or a second decomposePar refuses).
@@ -120,6 +121,16 @@ std::vector<BadInput> catalogue()
          {"boundaryProperties", "walls", "no entry"}, "blockParticles"},
         {"negativeCrough", tank, "sphFoam", [](const CaseRunner& c) { replace(c, "constant/boundaryProperties", "    r0          0.02;", "    r0 0.02;\n    friction { Crough -0.01; }"); },
          {"boundaryProperties:", "Crough", "non-negative"}, "blockParticles"},
+        {"inletInPeriodicChannel", channel, "sphFoam", [](const CaseRunner& c) { append(c, "constant/boundaryProperties", "inlet { type inlet; x 0; zMin 0; zMax 0.5; velocity 3; }\n"); },
+         {"boundaryProperties:", "inlet", "periodic in x"}, "blockParticles"},
+        {"secondInlet", inflowChannel, "sphFoam", [](const CaseRunner& c) { append(c, "constant/boundaryProperties", "upstream { type inlet; x 1; zMin 0; zMax 0.5; velocity 3; }\n"); },
+         {"boundaryProperties:", "upstream", "second inlet"}, "blockParticles"},
+        {"inletWithoutVelocity", inflowChannel, "sphFoam", [](const CaseRunner& c) { replace(c, "constant/boundaryProperties", "    velocity    $:design.V;", ""); },
+         {"boundaryProperties", "velocity"}, "blockParticles"},
+        {"inletBufferOutsideDomain", inflowChannel, "sphFoam", [](const CaseRunner& c) { replace(c, "constant/boundaryProperties", "    x           0; ", "    x -0.3; "); },
+         {"inlet at x = -0.3", "buffer of 5 columns", "extend blockParticlesDict's domain upstream"}, "blockParticles"},
+        {"outletUpstreamOfInlet", inflowChannel, "sphFoam", [](const CaseRunner& c) { replace(c, "constant/boundaryProperties", "    x           $:design.length;", "    x -1;"); },
+         {"boundaryProperties:", "x", "downstream of the inlet"}, "blockParticles"},
         {"unknownWriteControl", tank, "sphFoam", [](const CaseRunner& c) { c.setEntry("system/controlDict", "writeControl", "sometimes"); },
          {"controlDict:", "writeControl", "adjustableRunTime"}, "blockParticles"},
         {"unknownFunctionObject", tank, "sphFoam", [](const CaseRunner& c) { append(c, "system/controlDict", "functions { f { type probes; } }\n"); },
