@@ -1,5 +1,7 @@
 #include "BlockParticles.H"
 
+#include "solver/OpenBoundaryBackend.H"
+
 #include "FluidBlock.H"
 #include "Wall.H"
 
@@ -51,6 +53,30 @@ std::string GeneratedCase::domainDictText() const
     os << ");\n";
     return os.str();
 }
+
+namespace
+{
+//- An inlet in constant/boundaryProperties: its buffer belongs to the start
+//  (a parallel run could not make it), so blockParticles makes it.
+void addInletBufferIfAny(const std::filesystem::path& caseDir, GeneratedCase& out)
+{
+    const auto file = caseDir / "constant" / "boundaryProperties";
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec)) return;
+    const Dictionary b = Dictionary::read(file);
+    bool inlet = false;
+    for (const auto& key : b.toc())
+        if (b.isDict(key) && b.subDict(key).found("type") && b.subDict(key).get<std::string>("type") == "inlet")
+            inlet = true;
+    if (!inlet) return;
+    // The interaction radius (the buffer's length) needs the kernel and the patches' r0.
+    SceneParameters& s = out.scene;
+    const auto schemes = caseDir / "system" / "sphSchemes";
+    if (std::filesystem::exists(schemes, ec)) s.readSchemes(Dictionary::read(schemes));
+    s.readBoundaries(b, out.patches);
+    out.inletBuffer = OpenBoundaryBackend::addInletBuffer(s, out.fluid);
+}
+} // namespace
 
 GeneratedCase generateBlockParticles(const std::filesystem::path& caseDir)
 {
@@ -205,6 +231,7 @@ GeneratedCase generateBlockParticles(const std::filesystem::path& caseDir)
             b.dict->fatal("max", "fluid block '" + b.name + "' holds no particle (smaller than dx = "
                           + formatScalar(s.dx) + " or entirely within wallGap of a wall)");
     }
+    addInletBufferIfAny(caseDir, out);
     return out;
 }
 } // namespace sphFoam

@@ -24,6 +24,7 @@ struct GeneratedCase
     std::vector<std::string> patches;
     ParticleSet fluid{"fluid"}, boundary{"boundary"};
     std::size_t droppedNearWalls = 0;
+    std::size_t inletBuffer = 0;   //!< of the fluid: an inlet's buffer particles (patch -3)
 
     //- Text of constant/domain.
     std::string domainDictText() const;

@@ -55,6 +55,10 @@ public:
     //  in download()'s order (a parallel run refreshes its ghosts this way
     //  before each evaluation). FatalError where a back end does not offer it.
     virtual void upload(const ParticleSet& fluid);
+    //- Take these fluid particles instead of the current ones (between steps;
+    //  any count; in download()'s form). False where a back end does not offer
+    //  it: the caller then makes a new one (OpenBoundaryBackend).
+    virtual bool replaceFluid(const ParticleSet&) { return false; }
     //- Called by the time loop before each step: a parallel run migrates
     //  particles between ranks and rebuilds its ghosts here. Nothing by default.
     virtual void beginStep() {}

@@ -40,8 +40,33 @@ ParticleSet OpenBoundaryBackend::inletBuffer(const SceneParameters& scene, int c
     return buffer;
 }
 
+std::size_t OpenBoundaryBackend::addInletBuffer(const SceneParameters& scene, ParticleSet& fluid)
+{
+    const InletParameters& in = scene.inlet;
+    const int nb = bufferColumnsFor(scene);
+    const double back = in.x - nb * scene.dx;
+    if (scene.lower.x > back)
+        throw FatalError("constant/boundaryProperties: the inlet at x = " + std::to_string(in.x) + " needs its buffer of "
+                         + std::to_string(nb) + " columns (to x = " + std::to_string(back)
+                         + ") inside the domain, which starts at x = " + std::to_string(scene.lower.x)
+                         + ": extend blockParticlesDict's domain upstream");
+    std::int64_t firstId = 0;
+    for (std::size_t i = 0; i < fluid.size(); ++i)
+    {
+        firstId = std::max(firstId, fluid.id[i] + 1);
+        // The fluid must leave the buffer's place empty.
+        if (fluid.x[i].x < in.x && fluid.x[i].x > back && fluid.x[i].z > in.zMin && fluid.x[i].z < in.zMax)
+            throw FatalError("fluid particle " + std::to_string(fluid.id[i]) + " at x = " + std::to_string(fluid.x[i].x)
+                             + " lies in the inlet's buffer (x from " + std::to_string(back) + " to "
+                             + std::to_string(in.x) + "): start the fluid blocks at the inlet plane");
+    }
+    const ParticleSet buffer = inletBuffer(scene, nb, firstId);
+    for (std::size_t i = 0; i < buffer.size(); ++i) fluid.push_back(buffer.particle(i));
+    return buffer.size();
+}
+
 OpenBoundaryBackend::OpenBoundaryBackend(const SceneParameters& scene, ParticleSet fluid, const ParticleSet& boundary,
-                                         BackendFactory localFactory)
+                                         BackendFactory localFactory, const std::function<double(double)>& maxOverRanks)
     : scene_(scene), boundary_(boundary), localFactory_(std::move(localFactory))
 {
     if (scene.integrator == "verlet")
@@ -55,36 +80,24 @@ OpenBoundaryBackend::OpenBoundaryBackend(const SceneParameters& scene, ParticleS
                          + "): extend blockParticlesDict's domain");
     bool hasBuffer = false;
     for (std::size_t i = 0; i < fluid.size(); ++i)
-    {
-        nextId_ = std::max(nextId_, fluid.id[i] + 1);
         if (fluid.patch[i] == ParticleSet::inflowPatch) hasBuffer = true;
-    }
     if (hasBuffer && !scene.hasInlet)
         throw FatalError("the fluid has inlet buffer particles (patch -3) but constant/boundaryProperties has no "
                          "inlet: give the inlet back, or restart from a time without them");
     if (scene.hasInlet)
     {
         nb_ = bufferColumnsFor(scene);
-        const double back = scene.inlet.x - nb_ * scene.dx;
-        if (scene.lower.x > back)
-            throw FatalError("constant/boundaryProperties: the inlet at x = " + std::to_string(scene.inlet.x)
-                             + " needs its buffer of " + std::to_string(nb_) + " columns (to x = " + std::to_string(back)
-                             + ") inside the domain, which starts at x = " + std::to_string(scene.lower.x)
-                             + ": extend blockParticlesDict's domain upstream");
-        if (!hasBuffer)
+        bufferSize_ = std::int64_t(inletBuffer(scene, nb_, 0).size());
+        if (maxOverRanks)
         {
-            // A fresh start: the fluid must leave the buffer's place empty.
-            const InletParameters& in = scene.inlet;
-            for (std::size_t i = 0; i < fluid.size(); ++i)
-                if (fluid.x[i].x < in.x && fluid.x[i].x > back && fluid.x[i].z > in.zMin && fluid.x[i].z < in.zMax)
-                    throw FatalError("fluid particle " + std::to_string(fluid.id[i]) + " at x = "
-                                     + std::to_string(fluid.x[i].x) + " lies in the inlet's buffer (x from "
-                                     + std::to_string(back) + " to " + std::to_string(in.x)
-                                     + "): start the fluid blocks at the inlet plane");
-            const ParticleSet buffer = inletBuffer(scene, nb_, nextId_);
-            for (std::size_t i = 0; i < buffer.size(); ++i) fluid.push_back(buffer.particle(i));
-            nextId_ += std::int64_t(buffer.size());
+            // A parallel run: the buffer lies on the ranks that own its place.
+            if (maxOverRanks(hasBuffer ? 1.0 : 0.0) == 0)
+                throw FatalError("the start time has no inlet buffer (fluid particles with patch -3), which a "
+                                 "parallel run cannot make: run blockParticles (it makes the buffer) before "
+                                 "decomposePar");
         }
+        else if (!hasBuffer)
+            addInletBuffer(scene, fluid);
     }
     local_ = localFactory_(scene_, fluid, boundary_);
 }
@@ -144,7 +157,7 @@ void OpenBoundaryBackend::rebuild()
                 // Into the channel; a new buffer particle on the same lattice line.
                 Particle fresh = q;
                 fresh.x.x -= shift;
-                fresh.id = nextId_++;
+                fresh.id = q.id + bufferSize_;   // the next of this lattice line's chain (see the header)
                 next.push_back(fresh);
                 q.patch = ParticleSet::fluidPatch;
                 ++entered_;
@@ -158,6 +171,7 @@ void OpenBoundaryBackend::rebuild()
         next.push_back(q);
     }
     unreported_ += local_->takeUnreportedPairs();
+    if (local_->replaceFluid(next)) return;
     local_.reset();   // the device memory free before the next is made
     local_ = localFactory_(scene_, next, boundary_);
 }

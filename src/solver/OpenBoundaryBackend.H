@@ -11,8 +11,12 @@
 //
 // Both act at a rebuild between steps: a buffer particle past x_in becomes
 // fluid (keeping U and rho) and a new one appears nb dx upstream of it, on the
-// same lattice line; the fluid past x_out is removed; the local back end is
-// made again from the new set (its factory, as ParallelBackend does). A
+// same lattice line, with the id of the one that crossed + the buffer's size
+// (the buffer's ids start as one block, so every lattice line's chain of ids
+// is its own: unique, and the same in serial and parallel runs and through
+// restarts, with nothing to count); the fluid past x_out is removed; the local
+// back end takes the new set (Backend::replaceFluid) or is made again from it
+// (its factory). A
 // rebuild comes when the fastest particle may have moved dx since the last:
 // the buffer then still covers R + dx upstream of x_in, and no fluid particle
 // lies more than ~dx past x_out (the domain must reach R beyond it).
@@ -25,6 +29,7 @@
 
 #include "ParticleSet.H"
 
+#include <functional>
 #include <memory>
 
 namespace sphFoam
@@ -32,10 +37,12 @@ namespace sphFoam
 class OpenBoundaryBackend final : public Backend
 {
 public:
-    //- fluid: the start's particles; on a fresh start (no buffer particles
-    //  among them) the inlet's buffer is filled here.
+    //- fluid: the start's particles. Where they hold no buffer particles
+    //  (blockParticles makes them; an older start may lack them) the buffer
+    //  is filled here in a serial run. maxOverRanks: set in a parallel run
+    //  (one rank's share of the fluid), where a missing buffer is an error.
     OpenBoundaryBackend(const SceneParameters& scene, ParticleSet fluid, const ParticleSet& boundary,
-                        BackendFactory localFactory);
+                        BackendFactory localFactory, const std::function<double(double)>& maxOverRanks = {});
     //- Logs how many particles came in and went out.
     ~OpenBoundaryBackend() override;
 
@@ -64,6 +71,10 @@ public:
 
     //- The inlet's buffer particles of a fresh start (ids from firstId on).
     static ParticleSet inletBuffer(const SceneParameters& scene, int columns, std::int64_t firstId);
+    //- Append the inlet's buffer to a fresh start's fluid (blockParticles, or
+    //  sphFoam on a start without one); FatalError where the domain has no
+    //  room for it upstream or fluid lies in its place. Returns its size.
+    static std::size_t addInletBuffer(const SceneParameters& scene, ParticleSet& fluid);
     //- Columns of the buffer: nb dx >= R + 2 dx.
     static int bufferColumnsFor(const SceneParameters& scene);
 
@@ -75,7 +86,7 @@ private:
     BackendFactory localFactory_;
     std::unique_ptr<Backend> local_;
     int nb_ = 0;
-    std::int64_t nextId_ = 0;
+    std::int64_t bufferSize_ = 0;   //!< particles of the buffer: the id step along a lattice line
     double dt_ = 0;           //!< of the last step
     double maxSpeed_ = 0;     //!< of the last step's first evaluation
     double travel_ = 0;       //!< bound of any particle's displacement since the last rebuild

@@ -23,7 +23,7 @@ std::vector<int> ids(const ParticleSet& s)
 }
 }
 
-io::FieldSet fluidFields(const ParticleSet& fluid)
+io::FieldSet fluidFields(const ParticleSet& fluid, bool withPatch)
 {
     io::FieldSet f;
     f.positions = fluid.x;
@@ -35,7 +35,8 @@ io::FieldSet fluidFields(const ParticleSet& fluid)
     // An inlet's buffer particles are marked (restarts keep them imposed);
     // a fluid without them writes no patch field.
     for (const int p : fluid.patch)
-        if (p != ParticleSet::fluidPatch) { f.labels["patch"] = fluid.patch; break; }
+        if (p != ParticleSet::fluidPatch) { withPatch = true; break; }
+    if (withPatch) f.labels["patch"] = fluid.patch;
     return f;
 }
 

@@ -12,7 +12,10 @@
 
 namespace sphFoam
 {
-io::FieldSet fluidFields(const ParticleSet& fluid);
+//- withPatch: write the patch field (-1 fluid, -3 an inlet's buffer) even
+//  where every particle is free fluid (a parallel run's processors must all
+//  have the same fields); it is written anyway where any particle is not.
+io::FieldSet fluidFields(const ParticleSet& fluid, bool withPatch = false);
 io::FieldSet boundaryFields(const ParticleSet& boundary);
 
 //- Read <case>/<time>/lagrangian/<cloud> as particles. Missing fields that a

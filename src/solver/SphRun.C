@@ -97,7 +97,7 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunO
 
     auto integrator = Integrator::New(scene.integrator, scene.verletEulerInterval);
     std::unique_ptr<Backend> backend = scene.openBoundaries()
-                                     ? std::make_unique<OpenBoundaryBackend>(scene, fluid, boundary, factory)
+                                     ? std::make_unique<OpenBoundaryBackend>(scene, fluid, boundary, factory, options.maxOverRanks)
                                      : factory(scene, fluid, boundary);
     printScene(scene, *backend, *integrator, fluid.size(), boundary.size());
 
@@ -114,7 +114,7 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunO
     bool boundaryVtkWritten = std::filesystem::exists(vtk.pvdFile("boundary"));
 
     auto writeState = [&](const ParticleSet& out, double t, long index, bool withVtk) {
-        io::CloudMap clouds{{"fluid", fluidFields(out)}, {"boundary", boundaryFields(boundary)}};
+        io::CloudMap clouds{{"fluid", fluidFields(out, scene.hasInlet)}, {"boundary", boundaryFields(boundary)}};
         const std::string name = time.timeName(t);
         io::writeTimeFolder(caseDir, name, io::TimeInfo{t, index, time.deltaT(), time.deltaT0()}, clouds, format,
                             time.writePrecision());

@@ -41,6 +41,8 @@ struct RunOptions
 {
     std::filesystem::path caseDir;
     bool functionObjects = true;
+    //- The largest of a value over the ranks (collective; parallel runs only).
+    std::function<double(double)> maxOverRanks;
 };
 
 //- Run the case of args; returns the summary. Throws FatalError on bad input.

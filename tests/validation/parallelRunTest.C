@@ -72,6 +72,19 @@ TEST(ParallelRun, periodicChannelOnTwoRanksEqualsSerial)
                           "-backend cpu -noFunctionObjects");
 }
 
+// The inlet/outlet channel: the buffer (made by blockParticles, decomposed
+// with the fluid) lies on rank 0, the outlet on rank 1; particles come in on
+// one rank and leave on the other, at the same steps as the serial run (the
+// rebuilds follow the global limits), with the same ids (each lattice line's
+// chain of ids, OpenBoundaryBackend).
+TEST(ParallelRun, inflowChannelOnTwoRanksEqualsSerial)
+{
+    std::string log;
+    serialAgainstTwoRanks("openChannel/inflowChannel2D", "parallelInflow", "0.5", {"channelDesign", "blockParticles"},
+                          "-backend cpu", {}, &log);
+    EXPECT_NE(log.find("Open boundaries: "), std::string::npos) << log.substr(log.size() > 2000 ? log.size() - 2000 : 0);
+}
+
 // Rebalancing (Decomposition::rebalance): the surge carries fluid across the
 // balanced cut, so with a 2 % tolerance the cut moves during the run; the
 // particles then change ranks, and the result must still be the serial one.

@@ -22,6 +22,7 @@ struct WireParticle
     real U[3];
     real rho, p, mass;
     std::int64_t id;
+    std::int32_t patch;   //!< fluidPatch or inflowPatch (an inlet's buffer)
 };
 
 void pack(const ParticleSet& s, std::size_t i, std::vector<char>& out)
@@ -32,6 +33,7 @@ void pack(const ParticleSet& s, std::size_t i, std::vector<char>& out)
     w.p = s.p[i];
     w.mass = s.mass[i];
     w.id = s.id[i];
+    w.patch = s.patch[i];
     const std::size_t at = out.size();
     out.resize(at + sizeof w);
     std::memcpy(out.data() + at, &w, sizeof w);
@@ -57,9 +59,6 @@ ParallelBackend::ParallelBackend(const SceneParameters& scene, const Decompositi
     : scene_(scene), decomposition_(decomposition), boundary_(boundary), localFactory_(std::move(localFactory)),
       rank_(mpi::rank()), scratch_("fluid")
 {
-    if (scene.openBoundaries())
-        throw FatalError("sphFoam -parallel: an inlet or outlet (constant/boundaryProperties) does not run in parallel "
-                         "yet: run the case serially");
     if (scene.integrator == "verlet")
         throw FatalError("sphFoam -parallel: integrator verlet is not supported in parallel yet (its previous "
                          "velocity does not migrate between ranks): use tvdRK3 or symplectic in system/sphSchemes");
@@ -84,7 +83,7 @@ ParticleSet ParallelBackend::migrate(const ParticleSet& owned) const
     for (std::size_t i = 0; i < owned.size(); ++i)
     {
         if (decomposition_.owner(owned.x[i]) == rank_)
-            staying.push_back(owned.x[i], owned.U[i], owned.rho[i], owned.p[i], owned.mass[i], ParticleSet::fluidPatch,
+            staying.push_back(owned.x[i], owned.U[i], owned.rho[i], owned.p[i], owned.mass[i], owned.patch[i],
                               owned.id[i]);
         else
             pack(owned, i, leaving);
@@ -93,7 +92,7 @@ ParticleSet ParallelBackend::migrate(const ParticleSet& owned) const
     for (std::size_t k = 0; k < wireCount(all); ++k)
     {
         const WireParticle w = unpack(all, k);
-        if (decomposition_.owner(dvec(w.x[0], w.x[1], w.x[2])) == rank_) append(staying, w, ParticleSet::fluidPatch);
+        if (decomposition_.owner(dvec(w.x[0], w.x[1], w.x[2])) == rank_) append(staying, w, w.patch);
     }
     return staying;
 }
@@ -189,8 +188,7 @@ void ParallelBackend::rebuild(const ParticleSet& owned)
     for (int r = 0; r < rank_; ++r) myBegin += std::size_t(counts[std::size_t(r)]) / sizeof(WireParticle);
     const std::size_t myEnd = myBegin + borderIds.size();
 
-    ParticleSet local = owned;
-    for (std::size_t i = 0; i < local.size(); ++i) local.patch[i] = ParticleSet::fluidPatch;
+    ParticleSet local = owned;   // fluid and buffer particles keep their patch; ghosts get ghostPatch
     ghostSource_.clear();
     std::vector<std::int64_t> ghostIds;
     for (std::size_t k = 0; k < wireCount(all); ++k)
@@ -259,7 +257,7 @@ void ParallelBackend::download(ParticleSet& out)
     for (std::size_t i = 0; i < scratch_.size(); ++i)
         if (scratch_.patch[i] != ParticleSet::ghostPatch)
             out.push_back(scratch_.x[i], scratch_.U[i], scratch_.rho[i], scratch_.p[i], scratch_.mass[i],
-                          ParticleSet::fluidPatch, scratch_.id[i]);
+                          scratch_.patch[i], scratch_.id[i]);
 }
 
 std::size_t ParallelBackend::countOutside() const
@@ -274,6 +272,16 @@ std::size_t ParallelBackend::countOutside() const
             if (!scene_.periodic[a] && (s.x[i][a] < scene_.lower[a] || s.x[i][a] > scene_.upper[a])) { ++n; break; }
     }
     return n;
+}
+
+bool ParallelBackend::replaceFluid(const ParticleSet& owned)
+{
+    // Collective (every rank at the same step: OpenBoundaryBackend decides
+    // from the global limits). The new particles may lie in another box.
+    drift_ = 0;
+    ++rebuilds_;
+    rebuild(migrate(owned));
+    return true;
 }
 
 void ParallelBackend::beginStep()

@@ -68,6 +68,8 @@ public:
     //- When the drift bound nears the skin: migrate, gather the ghosts, rebuild
     //  the local back end.
     void beginStep() override;
+    //- Migrate the given owned particles and rebuild the halo (collective).
+    bool replaceFluid(const ParticleSet& owned) override;
     long rebuilds() const { return rebuilds_; }
 
     std::size_t ownedCount() const { return nOwned_; }

@@ -42,7 +42,8 @@ int runParallel(const ArgList& args)
     };
     RunOptions options;
     options.caseDir = procDir;
-    options.functionObjects = false;   // they sample one rank's particles: not yet in parallel
+    options.functionObjects = false;
+    options.maxOverRanks = [](double v) { return mpi::allReduceMax(v); };   // they sample one rank's particles: not yet in parallel
     if (rank == 0)
         std::cout << "sphFoam -parallel: " << size << " ranks, processor folders of " << caseDir.string()
                   << " (function objects are off in parallel runs)\n" << std::endl;

@@ -24,7 +24,9 @@ int main(int argc, char** argv)
             const auto caseDir = args.caseDir();
             const GeneratedCase c = generateBlockParticles(caseDir);
             std::cout << "Fluid particles    " << c.fluid.size() << " (dx " << c.scene.dx << " m; " << c.droppedNearWalls
-                      << " dropped within wallGap of a wall)\n"
+                      << " dropped within wallGap of a wall"
+                      << (c.inletBuffer ? "; " + std::to_string(c.inletBuffer) + " of them the inlet's buffer" : "")
+                      << ")\n"
                       << "Boundary particles " << c.boundary.size() << " (dxc " << c.scene.dxc << " m) in "
                       << c.patches.size() << " patch(es):";
             for (const auto& p : c.patches) std::cout << " " << p;
