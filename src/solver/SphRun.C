@@ -1,5 +1,6 @@
 #include "SphRun.H"
 
+#include "AsyncWriter.H"
 #include "Integrator.H"
 #include "OpenBoundaryBackend.H"
 #include "FunctionObject.H"
@@ -17,6 +18,7 @@
 
 #include <omp.h>
 #include <csignal>
+#include <deque>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -113,20 +115,24 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunO
     // The static boundary goes into VTK once: blockParticles (or an earlier run) may have written it.
     bool boundaryVtkWritten = std::filesystem::exists(vtk.pvdFile("boundary"));
 
-    auto writeState = [&](const ParticleSet& out, double t, long index, bool withVtk) {
+    // Files of one time (and its VTK, and the time folders purgeWrite drops).
+    // On the writer's thread for the loop's writes: only what the call is
+    // given and vtk (used by one write at a time) are touched.
+    auto writeFiles = [&](const ParticleSet& out, const std::string& name, const io::TimeInfo& info, int precision,
+                          bool withVtk, const std::deque<std::string>& purge) {
         io::CloudMap clouds{{"fluid", fluidFields(out, scene.hasInlet)}, {"boundary", boundaryFields(boundary)}};
-        const std::string name = time.timeName(t);
-        io::writeTimeFolder(caseDir, name, io::TimeInfo{t, index, time.deltaT(), time.deltaT0()}, clouds, format,
-                            time.writePrecision());
+        io::writeTimeFolder(caseDir, name, info, clouds, format, precision);
         if (withVtk)
         {
             if (boundaryVtkWritten) clouds.erase("boundary");
-            vtk.write(t, index, clouds);
+            vtk.write(info.value, info.index, clouds);
             boundaryVtkWritten = true;
-            for (const auto& old : time.recordWrite(name)) std::filesystem::remove_all(caseDir / old);
+            for (const auto& old : purge) std::filesystem::remove_all(caseDir / old);
         }
-        std::cout << "    wrote " << name << std::endl;
+        std::cout << ("    wrote " + name + "\n") << std::flush;
     };
+    AsyncWriter writer;   // after what its writes use: it finishes them before they go
+    auto timeInfo = [&](double t, long index) { return io::TimeInfo{t, index, time.deltaT(), time.deltaT0()}; };
 
     // Run-time guards: the state is checked every few steps and at writes; the
     // last state that passed is kept, to be written when a guard trips.
@@ -137,7 +143,9 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunO
     double firstDeltaT = 0;
     auto trip = [&](const std::string& what) {
         std::cout << "\nRun-time guard tripped at time " << time.timeName() << ", step " << time.timeIndex() << std::endl;
-        writeState(lastGood, lastGoodTime, lastGoodIndex, false);
+        writer.wait();
+        writeFiles(lastGood, time.timeName(lastGoodTime), timeInfo(lastGoodTime, lastGoodIndex), time.writePrecision(),
+                   false, {});
         throw RunTimeGuardError("at time " + time.timeName() + " (step " + std::to_string(time.timeIndex()) + "): " + what
                                 + "\nThe last good state (time " + time.timeName(lastGoodTime)
                                 + ") is kept as a time folder; restart from it with a smaller CFL or deltaT.");
@@ -164,7 +172,11 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunO
     auto write = [&]() {
         checkState();
         const HostTimer timer{summary.hostSeconds};
-        writeState(current, time.value(), time.timeIndex(), true);
+        const std::string name = time.timeName();
+        const io::TimeInfo info = timeInfo(time.value(), time.timeIndex());
+        writer.submit([&, state = current, name, info, precision = time.writePrecision(), purge = time.recordWrite(name)]() {
+            writeFiles(state, name, info, precision, true, purge);
+        });
     };
 
     const double h = scene.h();
@@ -254,6 +266,10 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunO
         if (stop || signalled) break;
     }
 
+    {
+        const HostTimer timer{summary.hostSeconds};
+        writer.wait();   // the last write on disk before the run reports
+    }
     summary.pairs += backend->takeUnreportedPairs();
     summary.loopSeconds = elapsedClockTime() - loopStart;
     std::cout << "\nSteps " << summary.steps << ", pair interactions " << summary.pairs << " in "
