@@ -132,10 +132,13 @@ void OpenBoundaryBackend::verletStep(double, bool)
 void OpenBoundaryBackend::beginStep()
 {
     firstOfStep_ = true;
-    if (dt_ == 0) return;   // before the first step
-    ++steps_;
-    travel_ += std::max(maxSpeed_, scene_.hasInlet ? scene_.inlet.velocity : 0.0) * dt_;
-    if (travel_ >= scene_.dx) rebuild();
+    if (lastDt_ > 0)   // after the first step
+    {
+        ++steps_;
+        travel_ += std::max(maxSpeed_, scene_.hasInlet ? scene_.inlet.velocity : 0.0) * lastDt_;
+        if (travel_ >= scene_.dx) rebuild();
+    }
+    local_->beginStep();
 }
 
 void OpenBoundaryBackend::rebuild()

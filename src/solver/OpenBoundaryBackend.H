@@ -23,7 +23,7 @@
 // Verlet is refused: its previous velocity does not survive a rebuild.
 #pragma once
 
-#include "Backend.H"
+#include "BackendDecorator.H"
 #include "SceneParameters.H"
 #include "SphRun.H"
 
@@ -34,7 +34,7 @@
 
 namespace sphFoam
 {
-class OpenBoundaryBackend final : public Backend
+class OpenBoundaryBackend final : public BackendDecorator
 {
 public:
     //- fluid: the start's particles. Where they hold no buffer particles
@@ -46,21 +46,11 @@ public:
     //- Logs how many particles came in and went out.
     ~OpenBoundaryBackend() override;
 
-    std::string name() const override { return local_->name(); }
     StepLimits evaluate() override;
-    void evaluateRates() override { local_->evaluateRates(); }
     unsigned long long takeUnreportedPairs() override;
-    void saveState() override { local_->saveState(); }
-    void rk3Stage(double c, double dt) override { dt_ = dt; local_->rk3Stage(c, dt); }
-    void symplecticPredict(double dt) override { dt_ = dt; local_->symplecticPredict(dt); }
-    void symplecticCorrect(double dt) override { local_->symplecticCorrect(dt); }
     void verletStep(double dt, bool euler) override;
-    void scaleVelocity(double factor) override { local_->scaleVelocity(factor); }
-    void reorder() override { local_->reorder(); }
-    void download(ParticleSet& fluid) override { local_->download(fluid); }
-    void upload(const ParticleSet& fluid) override { local_->upload(fluid); }
-    std::size_t countOutside() const override { return local_->countOutside(); }
-    //- Rebuilds when due (see above).
+    //- Rebuilds when due (see above), then the local back end's own beginStep
+    //  (a parallel run's halo).
     void beginStep() override;
 
     //- Columns of the inlet's buffer.
@@ -84,10 +74,8 @@ private:
     SceneParameters scene_;
     ParticleSet boundary_;
     BackendFactory localFactory_;
-    std::unique_ptr<Backend> local_;
     int nb_ = 0;
     std::int64_t bufferSize_ = 0;   //!< particles of the buffer: the id step along a lattice line
-    double dt_ = 0;           //!< of the last step
     double maxSpeed_ = 0;     //!< of the last step's first evaluation
     double travel_ = 0;       //!< bound of any particle's displacement since the last rebuild
     unsigned long long unreported_ = 0;   //!< pairs of back ends made again

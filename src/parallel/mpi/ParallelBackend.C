@@ -289,11 +289,11 @@ void ParallelBackend::beginStep()
     // The step just done moved every particle by at most (|v| + |a| dt) dt with
     // the global maxima of its start; twice that, and the rates' growth within
     // a step is covered too.
-    drift_ += 2 * (last_.maxSpeed + last_.maxAcc * dt_) * dt_;
+    drift_ += 2 * (last_.maxSpeed + last_.maxAcc * lastDt_) * lastDt_;
     firstOfStep_ = true;
     ++steps_;
     // The coming step: within the skin if it stays like the last one.
-    if (2 * (drift_ + 2 * (last_.maxSpeed + last_.maxAcc * dt_) * dt_) < skin_) return;
+    if (2 * (drift_ + 2 * (last_.maxSpeed + last_.maxAcc * lastDt_) * lastDt_) < skin_) return;
     drift_ = 0;
     ++rebuilds_;
     ParticleSet owned;

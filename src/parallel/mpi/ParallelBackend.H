@@ -35,6 +35,7 @@
 #include "Decomposition.H"
 
 #include "ParticleSet.H"
+#include "solver/BackendDecorator.H"
 #include "solver/SphRun.H"
 
 #include <memory>
@@ -42,7 +43,7 @@
 
 namespace sphFoam
 {
-class ParallelBackend final : public Backend
+class ParallelBackend final : public BackendDecorator
 {
 public:
     ParallelBackend(const SceneParameters& scene, const Decomposition& decomposition, const ParticleSet& owned,
@@ -51,13 +52,14 @@ public:
     ~ParallelBackend() override;
 
     std::string name() const override;
+    //- Refreshes the ghosts first, reduces the limits over the ranks.
     StepLimits evaluate() override;
-    void saveState() override { local_->saveState(); }
-    void rk3Stage(double c, double dt) override { dt_ = dt; local_->rk3Stage(c, dt); }
-    void symplecticPredict(double dt) override { dt_ = dt; local_->symplecticPredict(dt); }
-    void symplecticCorrect(double dt) override { local_->symplecticCorrect(dt); }
+    //- Through evaluate() (the ghosts and the global pair count; Backend's form).
+    void evaluateRates() override { Backend::evaluateRates(); }
+    unsigned long long takeUnreportedPairs() override { return Backend::takeUnreportedPairs(); }
     void verletStep(double dt, bool euler) override;
-    void scaleVelocity(double factor) override { local_->scaleVelocity(factor); }
+    //- Not offered: download() gives the owned particles only.
+    void upload(const ParticleSet& fluid) override { Backend::upload(fluid); }
     //- Nothing: the local back end is rebuilt (and so sorted by cell) every step.
     void reorder() override {}
     //- The owned particles only.
@@ -97,12 +99,10 @@ private:
     dvec lo_, hi_;
     double W_ = 0, skin_ = 0;
     double drift_ = 0;     //!< bound of any particle's displacement since the last rebuild
-    double dt_ = 0;        //!< of the last step
     StepLimits last_;      //!< of the last step's first evaluation (global)
     bool firstOfStep_ = true;
     long rebuilds_ = 0, steps_ = 0, rebalances_ = 0;
 
-    std::unique_ptr<Backend> local_;
     std::size_t nOwned_ = 0;
     std::vector<int> borderLocal_;   //!< local indices of this rank's border particles, in the gathered order
     std::vector<int> ghostLocal_;    //!< local indices of the ghosts

@@ -1,0 +1,38 @@
+// A back end around another (local_) that forwards what it does not change:
+// the base of ParallelBackend (halo exchange, migration) and
+// OpenBoundaryBackend (inlet and outlet), which override what they add. It
+// keeps the last step's dt, which both need for their displacement bounds.
+#pragma once
+
+#include "Backend.H"
+
+#include <memory>
+#include <string>
+
+namespace sphFoam
+{
+class BackendDecorator : public Backend
+{
+public:
+    std::string name() const override { return local_->name(); }
+    StepLimits evaluate() override { return local_->evaluate(); }
+    void evaluateRates() override { local_->evaluateRates(); }
+    unsigned long long takeUnreportedPairs() override { return local_->takeUnreportedPairs(); }
+    void saveState() override { local_->saveState(); }
+    void rk3Stage(double c, double dt) override { lastDt_ = dt; local_->rk3Stage(c, dt); }
+    void symplecticPredict(double dt) override { lastDt_ = dt; local_->symplecticPredict(dt); }
+    void symplecticCorrect(double dt) override { local_->symplecticCorrect(dt); }
+    void verletStep(double dt, bool euler) override { lastDt_ = dt; local_->verletStep(dt, euler); }
+    void scaleVelocity(double factor) override { local_->scaleVelocity(factor); }
+    void reorder() override { local_->reorder(); }
+    void download(ParticleSet& fluid) override { local_->download(fluid); }
+    void upload(const ParticleSet& fluid) override { local_->upload(fluid); }
+    bool replaceFluid(const ParticleSet& fluid) override { return local_->replaceFluid(fluid); }
+    void beginStep() override { local_->beginStep(); }
+    std::size_t countOutside() const override { return local_->countOutside(); }
+
+protected:
+    std::unique_ptr<Backend> local_;
+    double lastDt_ = 0;   //!< of the last step (0 before the first)
+};
+} // namespace sphFoam
