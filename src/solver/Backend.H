@@ -59,6 +59,11 @@ public:
     //  any count; in download()'s form). False where a back end does not offer
     //  it: the caller then makes a new one (OpenBoundaryBackend).
     virtual bool replaceFluid(const ParticleSet&) { return false; }
+    //- Called by the time loop after it wrote the state: a back end whose own
+    //  state is not in the time folders (OpenBoundaryBackend's schedule) starts
+    //  it afresh here, as a restart from those folders would, so that a run
+    //  and its restart step alike. Nothing by default.
+    virtual void written() {}
     //- Called by the time loop before each step: a parallel run migrates
     //  particles between ranks and rebuilds its ghosts here. Nothing by default.
     virtual void beginStep() {}

@@ -29,6 +29,7 @@ public:
     void upload(const ParticleSet& fluid) override { local_->upload(fluid); }
     bool replaceFluid(const ParticleSet& fluid) override { return local_->replaceFluid(fluid); }
     void beginStep() override { local_->beginStep(); }
+    void written() override { local_->written(); }
     std::size_t countOutside() const override { return local_->countOutside(); }
 
 protected:

@@ -99,7 +99,9 @@ OpenBoundaryBackend::OpenBoundaryBackend(const SceneParameters& scene, ParticleS
         else if (!hasBuffer)
             addInletBuffer(scene, fluid);
     }
-    local_ = localFactory_(scene_, fluid, boundary_);
+    // As a rebuild (a restart from a written state then steps as the run that
+    // wrote it and went on: written()).
+    local_ = localFactory_(scene_, exchange(fluid), boundary_);
 }
 
 OpenBoundaryBackend::~OpenBoundaryBackend()
@@ -136,17 +138,19 @@ void OpenBoundaryBackend::beginStep()
     {
         ++steps_;
         travel_ += std::max(maxSpeed_, scene_.hasInlet ? scene_.inlet.velocity : 0.0) * lastDt_;
-        if (travel_ >= scene_.dx) rebuild();
+        if (travel_ >= scene_.dx || rebuildDue_) rebuild();
     }
     local_->beginStep();
 }
 
-void OpenBoundaryBackend::rebuild()
+void OpenBoundaryBackend::written()
 {
-    travel_ = 0;
-    ++rebuilds_;
-    ParticleSet now;
-    local_->download(now);
+    rebuildDue_ = true;
+    local_->written();
+}
+
+ParticleSet OpenBoundaryBackend::exchange(const ParticleSet& now)
+{
     ParticleSet next(now.name);
     next.reserve(now.size() + now.size() / 16);
     const double shift = nb_ * scene_.dx;
@@ -173,6 +177,17 @@ void OpenBoundaryBackend::rebuild()
         }
         next.push_back(q);
     }
+    return next;
+}
+
+void OpenBoundaryBackend::rebuild()
+{
+    travel_ = 0;
+    rebuildDue_ = false;
+    ++rebuilds_;
+    ParticleSet now;
+    local_->download(now);
+    const ParticleSet next = exchange(now);
     unreported_ += local_->takeUnreportedPairs();
     if (local_->replaceFluid(next)) return;
     local_.reset();   // the device memory free before the next is made

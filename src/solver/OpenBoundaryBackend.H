@@ -52,6 +52,10 @@ public:
     //- Rebuilds when due (see above), then the local back end's own beginStep
     //  (a parallel run's halo).
     void beginStep() override;
+    //- The next beginStep rebuilds: the schedule then restarts from the
+    //  written state, as a restart from it does (the constructor exchanges
+    //  as a rebuild does), so a restart is bit for bit the run that went on.
+    void written() override;
 
     //- Columns of the inlet's buffer.
     int bufferColumns() const { return nb_; }
@@ -70,6 +74,9 @@ public:
 
 private:
     void rebuild();
+    //- The set after the inlet and outlet acted: buffer particles past the
+    //  plane made fluid (and replaced upstream), fluid past the outlet gone.
+    ParticleSet exchange(const ParticleSet& now);
 
     SceneParameters scene_;
     ParticleSet boundary_;
@@ -81,5 +88,6 @@ private:
     unsigned long long unreported_ = 0;   //!< pairs of back ends made again
     long entered_ = 0, left_ = 0, rebuilds_ = 0, steps_ = 0;
     bool firstOfStep_ = true;
+    bool rebuildDue_ = false;   //!< after a write
 };
 } // namespace sphFoam

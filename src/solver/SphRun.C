@@ -259,6 +259,7 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunO
         if (time.writeTime() || stop || signalled)
         {
             write();
+            backend->written();
             time.readIfModified();
         }
         else if (summary.steps % guards.interval == 0)

@@ -12,6 +12,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 using namespace sphFoam;
@@ -36,26 +37,28 @@ struct Threads
     Threads() { setenv("OMP_NUM_THREADS", "2", 1); }
     ~Threads() { unsetenv("OMP_NUM_THREADS"); }
 };
-} // namespace
 
-TEST(Restart, twoTEqualsTPlusRestartBitForBit)
+
+//- A run of a tutorial to 2T and one to T restarted to 2T (prepare: the case
+//  edits and the applications before sphFoam, for both) write the same bytes.
+void expectRestartBitForBit(const std::string& tutorial, const std::string& name, const std::string& T,
+                            const std::string& twoT, const std::function<void(const test::CaseRunner&)>& prepare)
 {
     Threads threads;
-    test::CaseRunner a("damBreak/damBreak2D", "restartA"), b("damBreak/damBreak2D", "restartB");
+    test::CaseRunner a(tutorial, name + "A"), b(tutorial, name + "B");
     for (const auto* c : {&a, &b})
     {
-        smallDamBreak(*c);
-        c->setEntry("system/controlDict", "writeInterval", "0.1");
-        ASSERT_EQ(c->run("blockParticles"), 0) << c->logTail("blockParticles");
+        c->setEntry("system/controlDict", "writeInterval", T);
+        prepare(*c);
     }
-    a.setEntry("system/controlDict", "endTime", "0.2");
+    a.setEntry("system/controlDict", "endTime", twoT);
     ASSERT_EQ(a.run("sphFoam"), 0) << a.logTail("sphFoam");
-    b.setEntry("system/controlDict", "endTime", "0.1");
+    b.setEntry("system/controlDict", "endTime", T);
     ASSERT_EQ(b.run("sphFoam"), 0) << b.logTail("sphFoam");
-    b.setEntry("system/controlDict", "endTime", "0.2");
-    ASSERT_EQ(b.run("sphFoam"), 0) << b.logTail("sphFoam");   // startFrom latestTime: from 0.1
+    b.setEntry("system/controlDict", "endTime", twoT);
+    ASSERT_EQ(b.run("sphFoam"), 0) << b.logTail("sphFoam");   // startFrom latestTime: from T
 
-    const fs::path fa = a.dir() / "0.2", fb = b.dir() / "0.2";
+    const fs::path fa = a.dir() / twoT, fb = b.dir() / twoT;
     ASSERT_TRUE(fs::exists(fa / "uniform" / "time"));
     ASSERT_TRUE(fs::exists(fb / "uniform" / "time"));
     int compared = 0;
@@ -68,6 +71,25 @@ TEST(Restart, twoTEqualsTPlusRestartBitForBit)
     }
     EXPECT_GE(compared, 5);
     EXPECT_EQ(bytes(fa / "uniform" / "time"), bytes(fb / "uniform" / "time"));
+}
+} // namespace
+
+TEST(Restart, twoTEqualsTPlusRestartBitForBit)
+{
+    expectRestartBitForBit("damBreak/damBreak2D", "restart", "0.1", "0.2", [](const test::CaseRunner& c) {
+        smallDamBreak(c);
+        ASSERT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
+    });
+}
+
+// The inlet and outlet keep a schedule of their own (rebuild when a particle
+// may have moved dx); after a write it restarts from the written state, as a
+// restarted run's does, and the buffer travels in the time folders (patch -3).
+TEST(Restart, inflowChannelTwoTEqualsTPlusRestartBitForBit)
+{
+    expectRestartBitForBit("openChannel/inflowChannel2D", "restartInflow", "0.3", "0.6", [](const test::CaseRunner& c) {
+        ASSERT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
+    });
 }
 
 TEST(Restart, sigkillDuringWritesLeavesCompleteTimesAndRestarts)
