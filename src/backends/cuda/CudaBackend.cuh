@@ -485,38 +485,13 @@ public:
             boundaryNear_.upload(cellsNearBoundary(cells.cellStart()));
         }
 
-        // Fluid: wrapped as CpuBackend does, then into cell order.
-        std::vector<dvec> x = fluid.x;
-        grid_.wrap(x);
-        x_.upload(x);
-        U_.upload(fluid.U);
-        rho_.upload(fluid.rho);
-        mass_.upload(fluid.mass);
-        // The ghost and inflow flags travel in the id (encodeId): no array of their own.
-        std::vector<std::int64_t> ids(fluid.size());
-        for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = encodeId(fluid.id[i], fluid.patch[i]);
-        id_.upload(ids);
-        const std::size_t n = std::size_t(n_);
-        d0_.resize(n); v0_.resize(n); rho0_.resize(n);
-        acc_.resize(n); drho_.resize(n); points_.resize(n); pos_.resize(n);
-        sorted_.resize(n);
-        static_assert(sizeof(cudaKernels::PackedPoint) >= sizeof(dvec) && sizeof(cudaKernels::PackedPoint) >= 2 * sizeof(int)
-                          && sizeof(cudaKernels::real4) >= sizeof(int),
-                      "the work arrays double as the sort's and the permutation's scratch");
         cellStart_.resize(std::size_t(nCells_) + 1);
         SPH_CUDA(cudaStreamCreate(&stream_));
         const char* graphs = std::getenv("SPHFOAM_CUDA_GRAPHS");
         useGraphs_ = !(graphs && std::string(graphs) == "0");
         limits_.resize(1);
         SPH_CUDA(cudaMemset(limits_.data(), 0, limits_.bytes()));
-        // Defined start-of-step state and rates (as the CPU's value-initialised vectors).
-        SPH_CUDA(cudaMemset(d0_.data(), 0, d0_.bytes()));
-        SPH_CUDA(cudaMemset(v0_.data(), 0, v0_.bytes()));
-        SPH_CUDA(cudaMemset(rho0_.data(), 0, rho0_.bytes()));
-        SPH_CUDA(cudaMemset(acc_.data(), 0, acc_.bytes()));
-        SPH_CUDA(cudaMemset(drho_.data(), 0, drho_.bytes()));
-        reorder();
-        SPH_CUDA(cudaDeviceSynchronize());
+        setFluid(fluid);
         std::cout << "cuda back end: " << n_ << " fluid and " << nBoundary_ << " boundary particles, " << nCells_
                   << " cells of R/" << reach_ << "; " << bytesPerParticle() << " bytes of device arrays a fluid particle" << std::endl;
     }
@@ -525,6 +500,24 @@ public:
     {
         if (evaluationGraph_) cudaGraphExecDestroy(evaluationGraph_);
         if (stream_) cudaStreamDestroy(stream_);
+    }
+
+    //- The fluid part of the construction again; the grid, the static
+    //  boundary (its packing and near-cell flags: the costly part of a
+    //  construction), the stream and the pair counter stay. The evaluation
+    //  graph holds the old arrays and count: it is captured again.
+    //  OpenBoundaryBackend rebuilds through this every ~dx/U of flow.
+    bool replaceFluid(const ParticleSet& fluid) override
+    {
+        SPH_CUDA(cudaDeviceSynchronize());
+        if (evaluationGraph_)
+        {
+            SPH_CUDA(cudaGraphExecDestroy(evaluationGraph_));
+            evaluationGraph_ = nullptr;
+        }
+        evaluations_ = 0;
+        setFluid(fluid);
+        return true;
     }
     CudaBackend(const CudaBackend&) = delete;
     CudaBackend& operator=(const CudaBackend&) = delete;
@@ -562,6 +555,39 @@ public:
     }
 
 private:
+    //- The fluid's arrays from the host (wrapped as CpuBackend does), then
+    //  into cell order; the start-of-step state and rates zeroed.
+    void setFluid(const ParticleSet& fluid)
+    {
+        n_ = int(fluid.size());
+        name_ = fluid.name;
+        std::vector<dvec> x = fluid.x;
+        grid_.wrap(x);
+        x_.upload(x);
+        U_.upload(fluid.U);
+        rho_.upload(fluid.rho);
+        mass_.upload(fluid.mass);
+        // The ghost and inflow flags travel in the id (encodeId): no array of their own.
+        std::vector<std::int64_t> ids(fluid.size());
+        for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = encodeId(fluid.id[i], fluid.patch[i]);
+        id_.upload(ids);
+        const std::size_t n = std::size_t(n_);
+        d0_.resize(n); v0_.resize(n); rho0_.resize(n);
+        acc_.resize(n); drho_.resize(n); points_.resize(n); pos_.resize(n);
+        sorted_.resize(n);
+        static_assert(sizeof(cudaKernels::PackedPoint) >= sizeof(dvec) && sizeof(cudaKernels::PackedPoint) >= 2 * sizeof(int)
+                          && sizeof(cudaKernels::real4) >= sizeof(int),
+                      "the work arrays double as the sort's and the permutation's scratch");
+        // Defined start-of-step state and rates (as the CPU's value-initialised vectors).
+        SPH_CUDA(cudaMemset(d0_.data(), 0, d0_.bytes()));
+        SPH_CUDA(cudaMemset(v0_.data(), 0, v0_.bytes()));
+        SPH_CUDA(cudaMemset(rho0_.data(), 0, rho0_.bytes()));
+        SPH_CUDA(cudaMemset(acc_.data(), 0, acc_.bytes()));
+        SPH_CUDA(cudaMemset(drho_.data(), 0, drho_.bytes()));
+        reorder();
+        SPH_CUDA(cudaDeviceSynchronize());
+    }
+
     //- By cell: 1 where a boundary particle lies within reach_ cells along
     //  every axis (periodic axes wrapped), i.e. where the boundary rows can
     //  hold one. Far from the walls the boundary pass then costs one load,
