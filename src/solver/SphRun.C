@@ -56,7 +56,7 @@ void printScene(const SceneParameters& s, const Backend& b, const Integrator& in
         std::cout << "    inlet at x = " << s.inlet.x << " m: " << s.inlet.velocity << " m/s, layers z " << s.inlet.zMin
                   << " to " << s.inlet.zMax << " m (q = " << s.inlet.velocity * (s.inlet.zMax - s.inlet.zMin)
                   << " m^2/s), a buffer of " << OpenBoundaryBackend::bufferColumnsFor(s)
-                  << " columns upstream (of the fluid particles above)\n";
+                  << " columns upstream (counted in the fluid above)\n";
     if (s.hasOutlet) std::cout << "    outlet at x = " << s.outlet.x << " m: the fluid past it leaves\n";
     for (const auto& p : s.patches)
     {
