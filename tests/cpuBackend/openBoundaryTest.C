@@ -45,21 +45,25 @@ ChannelRun run(const Scene& c, int steps, const std::string& integrator = "tvdRK
 }
 } // namespace
 
-TEST(OpenBoundaries, bufferMovesAsImposedAndFeedsTheChannelAtItsRate)
+class OpenBoundaryBuffer : public ::testing::TestWithParam<int> {};
+
+TEST_P(OpenBoundaryBuffer, movesAsImposedAndFeedsTheChannelAtItsRate)
 {
-    const Scene c = inflowChannel2D();
+    const int dimension = GetParam();
+    const Scene c = dimension == 2 ? inflowChannel2D() : inflowChannel3D();
     const SceneParameters& s = c.scene;
     const int nb = OpenBoundaryBackend::bufferColumnsFor(s);
     const ParticleSet fresh = OpenBoundaryBackend::inletBuffer(s, nb, 0);
     std::map<long, real> rhoAtLayer;   // the imposed density of each layer
     for (std::size_t i = 0; i < fresh.size(); ++i) rhoAtLayer[std::lround(fresh.x[i].z / s.dx * 2)] = fresh.rho[i];
     const int layers = int(rhoAtLayer.size());
-    ASSERT_EQ(layers, 10);
-    ASSERT_EQ(fresh.size(), std::size_t(nb * layers));
+    const int across = dimension == 2 ? 1 : 10;   // 0.2 m / dx
+    ASSERT_EQ(layers, dimension == 2 ? 10 : 3);
+    ASSERT_EQ(fresh.size(), std::size_t(nb * layers * across));
 
     for (const std::string integrator : {"tvdRK3", "symplectic"})
     {
-        const ChannelRun r = run(c, 300, integrator);   // 0.06 s at 1 m/s: 6 columns of dx
+        const ChannelRun r = run(c, 300, integrator);   // 0.06 s at 1 m/s: 6 columns of 0.01 m, 3 of 0.02 m
         ParticleSet now;
         r.backend->download(now);
         std::size_t buffer = 0, crossed = 0;
@@ -70,19 +74,23 @@ TEST(OpenBoundaries, bufferMovesAsImposedAndFeedsTheChannelAtItsRate)
             // Rigid motion: the velocity and density kept bit for bit, the
             // lattice kept: every x on (x_in - (c + 1/2) dx + U t).
             EXPECT_EQ(now.U[i].x, real(1)) << integrator;
+            EXPECT_EQ(now.U[i].y, real(0)) << integrator;
             EXPECT_EQ(now.U[i].z, real(0)) << integrator;
             EXPECT_EQ(now.rho[i], rhoAtLayer.at(std::lround(now.x[i].z / s.dx * 2))) << integrator;
             const double phase = (now.x[i].x - r.time) / s.dx + 0.5;
             EXPECT_NEAR(phase, std::round(phase), 1e-6) << integrator << " x " << now.x[i].x;
             if (now.x[i].x >= s.inlet.x) ++crossed;
         }
-        EXPECT_EQ(buffer, std::size_t(nb * layers)) << integrator << ": the buffer stays full";
+        EXPECT_EQ(buffer, fresh.size()) << integrator << ": the buffer stays full";
         // Column c (from x_in - (c + 1/2) dx) has crossed once U t >= (c + 1/2) dx.
         const long columnsIn = long(std::floor(r.time / s.dx + 0.5 + 1e-9));
-        EXPECT_EQ(r.backend->entered() + long(crossed), columnsIn * layers) << integrator;
+        EXPECT_EQ(r.backend->entered() + long(crossed), columnsIn * layers * across) << integrator;
         EXPECT_GT(r.backend->entered(), 0) << integrator;
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(Dimensions, OpenBoundaryBuffer, ::testing::Values(2, 3),
+                         [](const ::testing::TestParamInfo<int>& i) { return std::to_string(i.param) + "D"; });
 
 TEST(OpenBoundaries, outletRemovesTheFluidPastItAndTheBooksBalance)
 {

@@ -182,6 +182,33 @@ inline Scene inflowChannel2D(double dx = 0.01)
     return c;
 }
 
+//- 3-D inflow/outflow channel, periodic across (y, 0.2 m wide): an inlet at
+//  x = 0 feeding 3 layers x 10 across at 1 m/s, the outlet at x = 0.3 m (the
+//  period holds the 3 interaction radii a periodic axis needs).
+inline Scene inflowChannel3D(double dx = 0.02)
+{
+    Scene c;
+    SceneParameters& s = c.scene;
+    s = baseScene(3, dx);
+    const double W = 0.2;
+    s.lower = dvec(-0.14, 0, 0);
+    s.upper = dvec(0.4, W, 0.3);
+    s.periodic = {false, true, false};
+    s.g = dvec(9.81 * 0.01, 0, -9.81 * std::sqrt(1 - 1e-4));
+    addPatch(s, "bed", 9.81 * 0.06 * 2, true, 0.004);
+    addPlaneZ(c.boundary, -0.14, 0.4, 0, W, 0, s.dxc, 0, false, true);
+    s.hasInlet = s.hasOutlet = true;
+    s.inlet.x = 0;
+    s.inlet.zMin = 0.5 * dx;
+    s.inlet.zMax = 0.06 + 0.5 * dx;
+    s.inlet.yMin = 0;
+    s.inlet.yMax = W;
+    s.inlet.velocity = 1;
+    s.outlet.x = 0.3;
+    addBlock(c.fluid, s, dvec(0, 0, 0.5 * dx), dvec(0.3, W, 0.06 + 0.5 * dx), 0.06 + 0.5 * dx, 0.1, 0, rvec(1, 0, 0), 9u);
+    return c;
+}
+
 //- A jittered, randomly moving layer between a (friction) bed and a lid,
 //  periodic in x (and y in 3-D); for any instantiation.
 inline Scene randomState(int dimension, const std::string& kernel, const std::string& diffusion, bool friction,

@@ -195,6 +195,13 @@ TEST_F(CudaVsCpu, inflowChannel)
     expectAgreement(d, 1e-5);
 }
 
+TEST_F(CudaVsCpu, inflowChannel3D)
+{
+    const Scene c = inflowChannel3D();
+    const Differences d = compare(c, 200);   // 0.04 s at 1 m/s: 2 columns of dx in
+    expectAgreement(d, 1e-5);
+}
+
 //- Every compiled instantiation at least once, on a jittered random state.
 class CudaInstantiation
     : public ::testing::TestWithParam<std::tuple<int, std::string, std::string, bool>>
