@@ -31,12 +31,8 @@ FluidBlock FluidBlock::read(const std::string& name, const Dictionary& d, int di
                                       "a fraction of dx in [0, 0.5)");
     if (const Dictionary* p = d.findDict("velocityProfile"))
     {
-        p->getWord("type", {"logLaw"});
         b.logLaw = true;
-        b.a = p->get<double>("a");
-        b.b = p->get<double>("b");
-        b.ks = p->getCheck<double>("ks", [](double v) { return v > 0; }, "a positive roughness height (m)");
-        b.bed = p->getOrDefault<double>("bed", 0.0);
+        b.profile = LogLawProfile::read(*p);
     }
     else if (d.found("velocityProfile"))
         d.fatalExpects("velocityProfile", "a sub-dictionary { type logLaw; a ..; b ..; ks ..; }");
@@ -76,11 +72,7 @@ void FluidBlock::fill(ParticleSet& fluid, const SceneParameters& scene) const
                     q.x.z += offset(gen);
                 }
                 q.U = rvec(velocity);
-                if (logLaw)
-                {
-                    const double z = std::max(q.x.z - bed, 1e-12);
-                    q.U.x = real(std::max(0.0, a * std::log(z / ks) + b));
-                }
+                if (logLaw) q.U.x = real(profile.u(q.x.z));
                 const double p = std::max(0.0, scene.rho0 * (-scene.g.z) * (freeSurface - q.x.z));
                 q.rho = real(eos.density(p));
                 q.p = real(p);

@@ -11,6 +11,7 @@
 #pragma once
 
 #include "ParticleSet.H"
+#include "solver/LogLawProfile.H"
 #include "primitives/Vec3.H"
 
 #include <string>
@@ -29,7 +30,7 @@ struct FluidBlock
     //- Optional initial log-law profile along x over the bed z = bed (Eq. 19):
     //  u(z) = max(0, a ln((z - bed)/ks) + b), replacing velocity.x.
     bool logLaw = false;
-    double a = 0, b = 0, ks = 0, bed = 0;
+    LogLawProfile profile;              //!< u(z) when logLaw
     double jitter = 0;                  //!< random offset, fraction of dx per axis
     const Dictionary* dict = nullptr;   //!< where it was defined (for messages)
 

@@ -9,6 +9,16 @@
 
 namespace sphFoam
 {
+double OpenBoundaryBackend::inflowRate(const SceneParameters& scene)
+{
+    // One column of the buffer per unit width: sum of u dx over its layers.
+    const ParticleSet column = inletBuffer(scene, 1, 0);
+    double q = 0;
+    for (const rvec& U : column.U) q += double(U.x) * scene.dx;
+    const double across = scene.dimension == 3 ? std::floor((scene.inlet.yMax - scene.inlet.yMin) / scene.dx + 1e-9) : 1;
+    return q / across;
+}
+
 int OpenBoundaryBackend::bufferColumnsFor(const SceneParameters& scene)
 {
     return int(std::ceil(scene.interactionRadius() / scene.dx - 1e-9)) + 2;
@@ -34,7 +44,7 @@ ParticleSet OpenBoundaryBackend::inletBuffer(const SceneParameters& scene, int c
                 const double y = scene.dimension == 3 ? in.yMin + (double(j) + 0.5) * dx : 0.0;
                 // Hydrostatic below zMax, as a fluid box's default free surface.
                 const double p = std::max(0.0, scene.rho0 * -scene.g.z * (in.zMax - z));
-                buffer.push_back(dvec(in.x - (c + 0.5) * dx, y, z), rvec(real(in.velocity), 0, 0),
+                buffer.push_back(dvec(in.x - (c + 0.5) * dx, y, z), rvec(real(in.velocityAt(z)), 0, 0),
                                  real(eos.density(p)), real(p), mass, ParticleSet::inflowPatch, id++);
             }
     return buffer;
@@ -87,7 +97,9 @@ OpenBoundaryBackend::OpenBoundaryBackend(const SceneParameters& scene, ParticleS
     if (scene.hasInlet)
     {
         nb_ = bufferColumnsFor(scene);
-        bufferSize_ = std::int64_t(inletBuffer(scene, nb_, 0).size());
+        const ParticleSet buffer = inletBuffer(scene, nb_, 0);
+        bufferSize_ = std::int64_t(buffer.size());
+        for (const rvec& U : buffer.U) inflowSpeed_ = std::max(inflowSpeed_, double(U.x));
         if (maxOverRanks)
         {
             // A parallel run: the buffer lies on the ranks that own its place.
@@ -137,7 +149,7 @@ void OpenBoundaryBackend::beginStep()
     if (lastDt_ > 0)   // after the first step
     {
         ++steps_;
-        travel_ += std::max(maxSpeed_, scene_.hasInlet ? scene_.inlet.velocity : 0.0) * lastDt_;
+        travel_ += std::max(maxSpeed_, inflowSpeed_) * lastDt_;
         if (travel_ >= scene_.dx || rebuildDue_) rebuild();
     }
     local_->beginStep();

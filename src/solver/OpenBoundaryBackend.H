@@ -69,6 +69,9 @@ public:
     //  sphFoam on a start without one); FatalError where the domain has no
     //  room for it upstream or fluid lies in its place. Returns its size.
     static std::size_t addInletBuffer(const SceneParameters& scene, ParticleSet& fluid);
+    //- The inlet's discharge per unit width (m^2/s): the sum of u dx over the
+    //  buffer's layers (velocity (zMax - zMin) for a uniform inflow).
+    static double inflowRate(const SceneParameters& scene);
     //- Columns of the buffer: nb dx >= R + 2 dx.
     static int bufferColumnsFor(const SceneParameters& scene);
 
@@ -83,6 +86,7 @@ private:
     BackendFactory localFactory_;
     int nb_ = 0;
     std::int64_t bufferSize_ = 0;   //!< particles of the buffer: the id step along a lattice line
+    double inflowSpeed_ = 0;        //!< the buffer's fastest layer
     double maxSpeed_ = 0;     //!< of the last step's first evaluation
     double travel_ = 0;       //!< bound of any particle's displacement since the last rebuild
     unsigned long long unreported_ = 0;   //!< pairs of back ends made again

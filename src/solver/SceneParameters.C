@@ -202,7 +202,19 @@ void SceneParameters::readOpenBoundaries(const Dictionary& b, const std::vector<
             if (!(inlet.yMax - inlet.yMin >= dx))
                 d.fatalExpects("yMax", "a side at least dx (" + std::to_string(dx) + " m) beyond yMin");
         }
-        inlet.velocity = d.getCheck<double>("velocity", positive, "a positive inflow velocity along +x (m/s), q/depth");
+        if (const Dictionary* p = d.findDict("velocityProfile"))
+        {
+            if (d.found("velocity")) d.fatal("velocity", "and velocityProfile are both given: one inflow velocity");
+            inlet.logLaw = true;
+            inlet.profile = LogLawProfile::read(*p);
+            if (!(inlet.profile.u(inlet.zMax - 0.5 * dx) > 0))
+                p->fatalExpects("b", "a profile with a positive velocity at the top layer (z = "
+                                         + std::to_string(inlet.zMax - 0.5 * dx) + " m)");
+        }
+        else
+            inlet.velocity = d.getCheck<double>("velocity", positive,
+                                                "a positive inflow velocity along +x (m/s), q/depth (or a "
+                                                "velocityProfile { type logLaw; a ..; b ..; ks ..; })");
     }
     if (periodic[0] && openBoundaries())
         b.fatal(hasInlet ? inletName : outletName, "is an open boundary across x, but the domain is periodic in x "

@@ -8,6 +8,7 @@
 // Plain host data; the back ends turn it into the SPH_HD term structs.
 #pragma once
 
+#include "LogLawProfile.H"
 #include "primitives/Vec3.H"
 
 #include <array>
@@ -37,13 +38,17 @@ struct BoundaryPatch
 //  +x on the fluid lattice, layers from zMin to zMax (as a fluid box's: the
 //  first at zMin + dx/2) and, in 3-D, yMin to yMax. A buffer particle that
 //  crosses the plane becomes fluid and a new one takes its place upstream
-//  (OpenBoundaryBackend). Its density is hydrostatic below zMax.
+//  (OpenBoundaryBackend). Its density is hydrostatic below zMax; its velocity
+//  uniform or a log law (velocityProfile, as a fluid block's).
 struct InletParameters
 {
     double x = 0;
     double zMin = 0, zMax = 0;
     double yMin = 0, yMax = 0;   //!< 3-D only
-    double velocity = 0;         //!< m/s along +x
+    double velocity = 0;         //!< m/s along +x (uniform inflow)
+    bool logLaw = false;         //!< the inflow follows profile instead
+    LogLawProfile profile;
+    double velocityAt(double z) const { return logLaw ? profile.u(z) : velocity; }
 };
 
 //- An outflow boundary (`type outlet`): fluid particles past the plane x =

@@ -53,10 +53,17 @@ void printScene(const SceneParameters& s, const Backend& b, const Integrator& in
     if (!any) std::cout << " none";
     std::cout << "\n";
     if (s.hasInlet)
-        std::cout << "    inlet at x = " << s.inlet.x << " m: " << s.inlet.velocity << " m/s, layers z " << s.inlet.zMin
-                  << " to " << s.inlet.zMax << " m (q = " << s.inlet.velocity * (s.inlet.zMax - s.inlet.zMin)
+    {
+        std::cout << "    inlet at x = " << s.inlet.x << " m: ";
+        if (s.inlet.logLaw)
+            std::cout << "log law a " << s.inlet.profile.a << " m/s, b " << s.inlet.profile.b << " m/s, ks "
+                      << s.inlet.profile.ks << " m";
+        else
+            std::cout << s.inlet.velocity << " m/s";
+        std::cout << ", layers z " << s.inlet.zMin << " to " << s.inlet.zMax << " m (q = " << OpenBoundaryBackend::inflowRate(s)
                   << " m^2/s), a buffer of " << OpenBoundaryBackend::bufferColumnsFor(s)
                   << " columns upstream (counted in the fluid above)\n";
+    }
     if (s.hasOutlet) std::cout << "    outlet at x = " << s.outlet.x << " m: the fluid past it leaves\n";
     for (const auto& p : s.patches)
     {

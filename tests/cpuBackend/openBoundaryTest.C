@@ -92,6 +92,44 @@ TEST_P(OpenBoundaryBuffer, movesAsImposedAndFeedsTheChannelAtItsRate)
 INSTANTIATE_TEST_SUITE_P(Dimensions, OpenBoundaryBuffer, ::testing::Values(2, 3),
                          [](const ::testing::TestParamInfo<int>& i) { return std::to_string(i.param) + "D"; });
 
+// A log-law inflow: each layer moves at its own u(z), on its own lattice line,
+// and feeds the channel at its own rate.
+TEST(OpenBoundaries, logLawInflowFeedsEachLayerAtItsSpeed)
+{
+    Scene c = inflowChannel2D();
+    SceneParameters& s = c.scene;
+    s.inlet.logLaw = true;
+    s.inlet.profile = LogLawProfile{0.1, 1.0, 0.001, 0};   // 1.23 m/s at z = 0.01 m to 1.46 at 0.1 m
+    const ChannelRun r = run(c, 300);
+    ParticleSet now;
+    r.backend->download(now);
+    std::map<long, long> crossedInLayer;
+    std::size_t buffer = 0;
+    for (std::size_t i = 0; i < now.size(); ++i)
+    {
+        if (now.patch[i] != ParticleSet::inflowPatch) continue;
+        ++buffer;
+        const double u = double(real(s.inlet.profile.u(now.x[i].z)));
+        EXPECT_EQ(now.U[i].x, real(u)) << "z " << now.x[i].z;
+        const double phase = (now.x[i].x - u * r.time) / s.dx + 0.5;
+        EXPECT_NEAR(phase, std::round(phase), 1e-6) << "z " << now.x[i].z;
+        if (now.x[i].x >= s.inlet.x) ++crossedInLayer[std::lround(now.x[i].z / s.dx * 2)];
+    }
+    EXPECT_EQ(buffer, std::size_t(OpenBoundaryBackend::bufferColumnsFor(s) * 10));
+    long expected = 0, crossed = 0;
+    for (int k = 0; k < 10; ++k)
+    {
+        const double z = s.inlet.zMin + (k + 0.5) * s.dx;
+        expected += long(std::floor(double(real(s.inlet.profile.u(z))) * r.time / s.dx + 0.5 + 1e-9));
+    }
+    for (const auto& [layer, n] : crossedInLayer) crossed += n;
+    EXPECT_EQ(r.backend->entered() + crossed, expected);
+    // The discharge the inlet reports: the layers' sum of u dx.
+    double q = 0;
+    for (int k = 0; k < 10; ++k) q += s.inlet.profile.u(s.inlet.zMin + (k + 0.5) * s.dx) * s.dx;
+    EXPECT_NEAR(OpenBoundaryBackend::inflowRate(s), q, 1e-6 * q);
+}
+
 TEST(OpenBoundaries, outletRemovesTheFluidPastItAndTheBooksBalance)
 {
     const Scene c = inflowChannel2D();
