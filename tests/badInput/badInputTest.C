@@ -127,6 +127,8 @@ std::vector<BadInput> catalogue()
          {"boundaryProperties:", "upstream", "second inlet"}, "blockParticles"},
         {"inletWithoutVelocity", inflowChannel, "sphFoam", [](const CaseRunner& c) { replace(c, "constant/boundaryProperties", "    velocity    $:design.V;", ""); },
          {"boundaryProperties", "velocity"}, "blockParticles"},
+        {"inletTwoVelocities", inflowChannel, "sphFoam", [](const CaseRunner& c) { replace(c, "constant/boundaryProperties", "    velocity    $:design.V;", "    velocity $:design.V; velocityProfile { type logLaw; a 0.6; b 1.9; ks 0.017; }"); },
+         {"boundaryProperties:", "velocity", "both given"}, "blockParticles"},
         {"inletBufferOutsideDomain", inflowChannel, "blockParticles", [](const CaseRunner& c) { replace(c, "constant/boundaryProperties", "    x           0; ", "    x -0.3; "); },
          {"inlet at x = -0.3", "buffer of 5 columns", "extend blockParticlesDict's domain upstream"}},
         {"outletUpstreamOfInlet", inflowChannel, "sphFoam", [](const CaseRunner& c) { replace(c, "constant/boundaryProperties", "    x           $:design.length;", "    x -1;"); },
