@@ -158,56 +158,42 @@ inline Scene periodicChannel2D(double dx = 0.01)
     return c;
 }
 
-//- 2-D inflow/outflow channel: an inlet at x = 0 feeding 10 layers at 1 m/s
-//  (q = 0.1 m^2/s), the outlet at x = 0.3 m, a friction bed under both (the
-//  buffer of OpenBoundaryBackend upstream of x = 0), gravity tilted by 0.01.
-inline Scene inflowChannel2D(double dx = 0.01)
+//- An inflow/outflow channel on a friction bed, gravity tilted by 0.01: the
+//  inlet at x = 0 feeds the layers of depth H at 1 m/s (across the width W in
+//  3-D, periodic there), the outlet at x = 0.3 m; the domain leaves room for
+//  OpenBoundaryBackend's buffer upstream. The fluid starts jittered as
+//  periodicChannel2D's (the buffer itself is an exact lattice).
+inline Scene inflowChannel(int dimension, double dx, double H, double W, double lowerX, unsigned seed)
 {
     Scene c;
     SceneParameters& s = c.scene;
-    s = baseScene(2, dx);
-    s.lower = dvec(-0.1, 0, 0);
-    s.upper = dvec(0.4, 0, 0.3);
+    s = baseScene(dimension, dx);
+    s.lower = dvec(lowerX, 0, 0);
+    s.upper = dvec(0.4, dimension == 3 ? W : 0.0, 0.3);
+    s.periodic = {false, dimension == 3, false};
     s.g = dvec(9.81 * 0.01, 0, -9.81 * std::sqrt(1 - 1e-4));
-    addPatch(s, "bed", 9.81 * 0.1 * 2, true, 0.004);
-    addLine(c.boundary, dvec(-0.1, 0, 0), dvec(0.4, 0, 0), s.dxc, 0);
+    addPatch(s, "bed", 9.81 * H * 2, true, 0.004);
+    if (dimension == 2) addLine(c.boundary, dvec(lowerX, 0, 0), dvec(0.4, 0, 0), s.dxc, 0);
+    else addPlaneZ(c.boundary, lowerX, 0.4, 0, W, 0, s.dxc, 0, false, true);
     s.hasInlet = s.hasOutlet = true;
     s.inlet.x = 0;
     s.inlet.zMin = 0.5 * dx;
-    s.inlet.zMax = 0.1 + 0.5 * dx;
+    s.inlet.zMax = H + 0.5 * dx;
+    s.inlet.yMin = 0;
+    s.inlet.yMax = dimension == 3 ? W : 0.0;
     s.inlet.velocity = 1;
     s.outlet.x = 0.3;
-    // Jittered as periodicChannel2D (the buffer itself is an exact lattice).
-    addBlock(c.fluid, s, dvec(0, 0, 0.5 * dx), dvec(0.3, 0, 0.1 + 0.5 * dx), 0.1 + 0.5 * dx, 0.1, 0, rvec(1, 0, 0), 7u);
+    addBlock(c.fluid, s, dvec(0, 0, 0.5 * dx), dvec(0.3, s.upper.y, H + 0.5 * dx), H + 0.5 * dx, 0.1, 0, rvec(1, 0, 0),
+             seed);
     return c;
 }
 
-//- 3-D inflow/outflow channel, periodic across (y, 0.2 m wide): an inlet at
-//  x = 0 feeding 3 layers x 10 across at 1 m/s, the outlet at x = 0.3 m (the
-//  period holds the 3 interaction radii a periodic axis needs).
-inline Scene inflowChannel3D(double dx = 0.02)
-{
-    Scene c;
-    SceneParameters& s = c.scene;
-    s = baseScene(3, dx);
-    const double W = 0.2;
-    s.lower = dvec(-0.14, 0, 0);
-    s.upper = dvec(0.4, W, 0.3);
-    s.periodic = {false, true, false};
-    s.g = dvec(9.81 * 0.01, 0, -9.81 * std::sqrt(1 - 1e-4));
-    addPatch(s, "bed", 9.81 * 0.06 * 2, true, 0.004);
-    addPlaneZ(c.boundary, -0.14, 0.4, 0, W, 0, s.dxc, 0, false, true);
-    s.hasInlet = s.hasOutlet = true;
-    s.inlet.x = 0;
-    s.inlet.zMin = 0.5 * dx;
-    s.inlet.zMax = 0.06 + 0.5 * dx;
-    s.inlet.yMin = 0;
-    s.inlet.yMax = W;
-    s.inlet.velocity = 1;
-    s.outlet.x = 0.3;
-    addBlock(c.fluid, s, dvec(0, 0, 0.5 * dx), dvec(0.3, W, 0.06 + 0.5 * dx), 0.06 + 0.5 * dx, 0.1, 0, rvec(1, 0, 0), 9u);
-    return c;
-}
+//- 2-D: 10 layers at dx 0.01 m (q = 0.1 m^2/s).
+inline Scene inflowChannel2D() { return inflowChannel(2, 0.01, 0.1, 0, -0.1, 7u); }
+
+//- 3-D, 0.2 m wide: 3 layers x 10 across at dx 0.02 m (the period holds the 3
+//  interaction radii a periodic axis needs).
+inline Scene inflowChannel3D() { return inflowChannel(3, 0.02, 0.06, 0.2, -0.14, 9u); }
 
 //- A jittered, randomly moving layer between a (friction) bed and a lid,
 //  periodic in x (and y in 3-D); for any instantiation.
