@@ -4,6 +4,7 @@
 #include "sph/eos/Tait.H"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iostream>
 
@@ -120,7 +121,8 @@ OpenBoundaryBackend::~OpenBoundaryBackend()
 {
     if (steps_ == 0) return;   // a dry run, or a failed start
     std::cout << "Open boundaries: " << entered_ << " particles came in through the inlet, " << left_
-              << " left through the outlet; " << rebuilds_ << " rebuilds in " << steps_ << " steps" << std::endl;
+              << " left through the outlet; " << rebuilds_ << " rebuilds in " << steps_ << " steps ("
+              << rebuildSeconds_ << " s of wall time in rebuilds)" << std::endl;
 }
 
 StepLimits OpenBoundaryBackend::evaluate()
@@ -194,6 +196,9 @@ ParticleSet OpenBoundaryBackend::exchange(const ParticleSet& now)
 
 void OpenBoundaryBackend::rebuild()
 {
+    // Timed: on a GPU each rebuild is a download and an upload of the whole
+    // fluid, which the stepping-alone figure does not show apart.
+    const auto start = std::chrono::steady_clock::now();
     travel_ = 0;
     rebuildDue_ = false;
     ++rebuilds_;
@@ -201,8 +206,11 @@ void OpenBoundaryBackend::rebuild()
     local_->download(now);
     const ParticleSet next = exchange(now);
     unreported_ += local_->takeUnreportedPairs();
-    if (local_->replaceFluid(next)) return;
-    local_.reset();   // the device memory free before the next is made
-    local_ = localFactory_(scene_, next, boundary_);
+    if (!local_->replaceFluid(next))
+    {
+        local_.reset();   // the device memory free before the next is made
+        local_ = localFactory_(scene_, next, boundary_);
+    }
+    rebuildSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 } // namespace sphFoam
