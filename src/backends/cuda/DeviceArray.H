@@ -19,20 +19,34 @@ public:
     ~DeviceArray() { release(); }
     DeviceArray(const DeviceArray&) = delete;
     DeviceArray& operator=(const DeviceArray&) = delete;
-    DeviceArray(DeviceArray&& o) noexcept : p_(std::exchange(o.p_, nullptr)), n_(std::exchange(o.n_, 0)) {}
+    DeviceArray(DeviceArray&& o) noexcept
+        : p_(std::exchange(o.p_, nullptr)), n_(std::exchange(o.n_, 0)), capacity_(std::exchange(o.capacity_, 0))
+    {}
     DeviceArray& operator=(DeviceArray&& o) noexcept
     {
-        if (this != &o) { release(); p_ = std::exchange(o.p_, nullptr); n_ = std::exchange(o.n_, 0); }
+        if (this != &o)
+        {
+            release();
+            p_ = std::exchange(o.p_, nullptr);
+            n_ = std::exchange(o.n_, 0);
+            capacity_ = std::exchange(o.capacity_, 0);
+        }
         return *this;
     }
 
-    //- Reallocate for n elements (contents lost when n changes).
+    //- n elements (contents undefined when n changes). The allocation stays while
+    //  n fits in it, and a growth takes 1/16 headroom: an inflow channel's
+    //  fluid changes its count by a few particles at every rebuild (~every
+    //  40 steps), and cudaFree/cudaMalloc synchronise the device each time.
     void resize(std::size_t n)
     {
         if (n == n_) return;
+        if (n > 0 && n <= capacity_) { n_ = n; return; }
+        const std::size_t grown = n_ > 0 ? n + n / 16 : n;   // the first allocation is exact
         release();
-        if (n > 0) SPH_CUDA(cudaMalloc(reinterpret_cast<void**>(&p_), n * sizeof(T)));
+        if (n > 0) SPH_CUDA(cudaMalloc(reinterpret_cast<void**>(&p_), grown * sizeof(T)));
         n_ = n;
+        capacity_ = n > 0 ? grown : 0;
     }
 
     void upload(const std::vector<T>& h)
@@ -50,7 +64,12 @@ public:
     const T* data() const { return p_; }
     std::size_t size() const { return n_; }
     std::size_t bytes() const { return n_ * sizeof(T); }
-    void swap(DeviceArray& o) noexcept { std::swap(p_, o.p_); std::swap(n_, o.n_); }
+    void swap(DeviceArray& o) noexcept
+    {
+        std::swap(p_, o.p_);
+        std::swap(n_, o.n_);
+        std::swap(capacity_, o.capacity_);
+    }
 
 private:
     void release()
@@ -58,8 +77,10 @@ private:
         if (p_) cudaFree(p_);
         p_ = nullptr;
         n_ = 0;
+        capacity_ = 0;
     }
     T* p_ = nullptr;
     std::size_t n_ = 0;
+    std::size_t capacity_ = 0;   //!< elements allocated (>= n_)
 };
 } // namespace sphFoam
