@@ -5,6 +5,7 @@
 #pragma once
 
 #include "sph/timeStep/TimeStepLimits.H"
+#include "OpenBoundaryRule.H"
 
 #include <string>
 
@@ -59,6 +60,13 @@ public:
     //  any count; in download()'s form). False where a back end does not offer
     //  it: the caller then makes a new one (OpenBoundaryBackend).
     virtual bool replaceFluid(const ParticleSet&) { return false; }
+    //- The inlet's and outlet's exchange (OpenBoundaryRule) on the back end's
+    //  own fluid (between steps; the fluid then as replaceFluid leaves it);
+    //  entered, left: buffer particles that became fluid, fluid that left.
+    //  False where a back end does not offer it: the caller downloads,
+    //  exchanges and calls replaceFluid. Not forwarded by BackendDecorator
+    //  (a parallel run's exchange migrates: ParallelBackend::replaceFluid).
+    virtual bool exchangeOpenBoundaries(const OpenBoundaryRule&, long& /*entered*/, long& /*left*/) { return false; }
     //- Called by the time loop after it wrote the state: a back end whose own
     //  state is not in the time folders (OpenBoundaryBackend's schedule) starts
     //  it afresh here, as a restart from those folders would, so that a run

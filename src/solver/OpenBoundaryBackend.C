@@ -165,33 +165,46 @@ void OpenBoundaryBackend::written()
 
 ParticleSet OpenBoundaryBackend::exchange(const ParticleSet& now)
 {
+    const OpenBoundaryRule rule = this->rule();
     ParticleSet next(now.name);
     next.reserve(now.size() + now.size() / 16);
-    const double shift = nb_ * scene_.dx;
     for (std::size_t i = 0; i < now.size(); ++i)
     {
         Particle q = now.particle(i);
-        if (q.patch == ParticleSet::inflowPatch)
+        switch (rule.outputs(q.x.x, q.patch == ParticleSet::inflowPatch))
         {
-            if (q.x.x >= scene_.inlet.x)
-            {
-                // Into the channel; a new buffer particle on the same lattice line.
-                Particle fresh = q;
-                fresh.x.x -= shift;
-                fresh.id = q.id + bufferSize_;   // the next of this lattice line's chain (see the header)
-                next.push_back(fresh);
-                q.patch = ParticleSet::fluidPatch;
-                ++entered_;
-            }
-        }
-        else if (scene_.hasOutlet && q.x.x > scene_.outlet.x)
-        {
+        case 0:
             ++left_;
             continue;
+        case 2:
+        {
+            // Into the channel; a new buffer particle on the same lattice line.
+            Particle fresh = q;
+            fresh.x.x -= rule.shift;
+            fresh.id = q.id + rule.idStep;   // the next of this lattice line's chain (see the header)
+            next.push_back(fresh);
+            q.patch = ParticleSet::fluidPatch;
+            ++entered_;
+            break;
+        }
+        default:
+            break;
         }
         next.push_back(q);
     }
     return next;
+}
+
+OpenBoundaryRule OpenBoundaryBackend::rule() const
+{
+    OpenBoundaryRule r;
+    r.hasInlet = scene_.hasInlet;
+    r.inletX = scene_.inlet.x;
+    r.shift = nb_ * scene_.dx;
+    r.idStep = bufferSize_;
+    r.hasOutlet = scene_.hasOutlet;
+    r.outletX = scene_.outlet.x;
+    return r;
 }
 
 void OpenBoundaryBackend::rebuild()
@@ -202,14 +215,24 @@ void OpenBoundaryBackend::rebuild()
     travel_ = 0;
     rebuildDue_ = false;
     ++rebuilds_;
-    ParticleSet now;
-    local_->download(now);
-    const ParticleSet next = exchange(now);
-    unreported_ += local_->takeUnreportedPairs();
-    if (!local_->replaceFluid(next))
+    long entered = 0, left = 0;
+    if (local_->exchangeOpenBoundaries(rule(), entered, left))
     {
-        local_.reset();   // the device memory free before the next is made
-        local_ = localFactory_(scene_, next, boundary_);
+        // Done by the back end where the fluid lives (CudaBackend: on the device).
+        entered_ += entered;
+        left_ += left;
+    }
+    else
+    {
+        ParticleSet now;
+        local_->download(now);
+        const ParticleSet next = exchange(now);
+        unreported_ += local_->takeUnreportedPairs();
+        if (!local_->replaceFluid(next))
+        {
+            local_.reset();   // the device memory free before the next is made
+            local_ = localFactory_(scene_, next, boundary_);
+        }
     }
     rebuildSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

@@ -15,8 +15,9 @@
 // (the buffer's ids start as one block, so every lattice line's chain of ids
 // is its own: unique, and the same in serial and parallel runs and through
 // restarts, with nothing to count); the fluid past x_out is removed; the local
-// back end takes the new set (Backend::replaceFluid) or is made again from it
-// (its factory). A
+// back end does it where its fluid lives (Backend::exchangeOpenBoundaries:
+// CudaBackend on the device), or takes the new set made here from a download
+// (Backend::replaceFluid), or is made again from it (its factory). A
 // rebuild comes when the fastest particle may have moved dx since the last:
 // the buffer then still covers R + dx upstream of x_in, and no fluid particle
 // lies more than ~dx past x_out (the domain must reach R beyond it).
@@ -24,6 +25,7 @@
 #pragma once
 
 #include "BackendDecorator.H"
+#include "OpenBoundaryRule.H"
 #include "SceneParameters.H"
 #include "SphRun.H"
 
@@ -80,6 +82,9 @@ private:
     //- The set after the inlet and outlet acted: buffer particles past the
     //  plane made fluid (and replaced upstream), fluid past the outlet gone.
     ParticleSet exchange(const ParticleSet& now);
+    //- This inlet's and outlet's action on one particle (the exchange's and
+    //  a back end's own, Backend::exchangeOpenBoundaries).
+    OpenBoundaryRule rule() const;
 
     SceneParameters scene_;
     ParticleSet boundary_;

@@ -35,6 +35,7 @@
 // so that the gathers above read nearly contiguous memory.
 #pragma once
 
+#include "CudaOpenBoundary.H"
 #include "CudaPrimitives.H"
 #include "DeviceArray.H"
 #include "TaggedId.H"
@@ -509,14 +510,18 @@ public:
     //  OpenBoundaryBackend rebuilds through this every ~dx/U of flow.
     bool replaceFluid(const ParticleSet& fluid) override
     {
-        SPH_CUDA(cudaDeviceSynchronize());
-        if (evaluationGraph_)
-        {
-            SPH_CUDA(cudaGraphExecDestroy(evaluationGraph_));
-            evaluationGraph_ = nullptr;
-        }
-        evaluations_ = 0;
+        dropGraph();
         setFluid(fluid);
+        return true;
+    }
+
+    //- The inlet's and outlet's exchange on the device (CudaOpenBoundary.H),
+    //  then the fluid's work arrays and order as setFluid leaves them.
+    bool exchangeOpenBoundaries(const OpenBoundaryRule& rule, long& entered, long& left) override
+    {
+        dropGraph();
+        n_ = openBoundary_.apply(rule, n_, CudaFluidArrays{x_, U_, rho_, mass_, id_}, entered, left);
+        prepareFluid();
         return true;
     }
     CudaBackend(const CudaBackend&) = delete;
@@ -571,6 +576,26 @@ private:
         std::vector<std::int64_t> ids(fluid.size());
         for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = encodeId(fluid.id[i], fluid.patch[i]);
         id_.upload(ids);
+        prepareFluid();
+    }
+
+    //- The evaluation graph holds the old arrays and count: captured again
+    //  at the next evaluation.
+    void dropGraph()
+    {
+        SPH_CUDA(cudaDeviceSynchronize());
+        if (evaluationGraph_)
+        {
+            SPH_CUDA(cudaGraphExecDestroy(evaluationGraph_));
+            evaluationGraph_ = nullptr;
+        }
+        evaluations_ = 0;
+    }
+
+    //- With x, U, rho, mass and id of n_ particles in place: the other
+    //  arrays sized, the start-of-step state and rates zeroed, cell order.
+    void prepareFluid()
+    {
         const std::size_t n = std::size_t(n_);
         d0_.resize(n); v0_.resize(n); rho0_.resize(n);
         acc_.resize(n); drho_.resize(n); points_.resize(n); pos_.resize(n);
@@ -837,6 +862,7 @@ private:
     int evaluations_ = 0;
     unsigned long long reportedPairs_ = 0;   //!< the device's pair counter at the last report
     DeviceArray<unsigned char> cubTemp_;
+    CudaOpenBoundaryExchange openBoundary_;   //!< its arrays are allocated only in a run with an inlet or outlet
     mutable std::vector<dvec> hostX_;
 };
 } // namespace sphFoam
