@@ -8,6 +8,8 @@
 //
 // Needs mpirun on the PATH (on the GPU machine, a bundled Open MPI: see
 // doc/design.md "Running on the GPU machine"); skipped without one.
+#include "CudaBackendFactory.H"
+
 #include "../validation/CaseRunner.H"
 #include "../validation/RunComparison.H"
 
@@ -32,6 +34,7 @@ std::size_t count(const std::string& text, const std::string& what)
 
 TEST(CudaParallel, damBreakOnTwoRanksOfOneGpuEqualsSerial)
 {
+    if (cudaDeviceCount() == 0) GTEST_SKIP() << "no CUDA device";
     if (!haveMpirun()) GTEST_SKIP() << "no mpirun on the PATH";
     const std::string endTime = "0.1";
     test::CaseRunner cpu("damBreak/damBreak2D", "gpuParallelCpu");
