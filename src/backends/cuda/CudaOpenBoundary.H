@@ -5,6 +5,9 @@
 // tallies); no copy of the fluid leaves the device. A rebuild of the paper's
 // channel comes every ~50 steps, so the fluid's download and upload at each
 // (~10 MB each way at 2x10^5 particles) would weigh on the run.
+// Memory: the alternates and the counts are 60 bytes a fluid particle, taken
+// only in a run with an inlet or outlet (the 2-D paper case: 12 MB); not in
+// CudaBackend::bytesPerParticle, which is the stepping's.
 // Compiled once (CudaOpenBoundary.cu): no instantiation depends on it.
 #pragma once
 
