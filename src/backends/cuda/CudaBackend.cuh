@@ -490,6 +490,8 @@ public:
         SPH_CUDA(cudaStreamCreate(&stream_));
         const char* graphs = std::getenv("SPHFOAM_CUDA_GRAPHS");
         useGraphs_ = !(graphs && std::string(graphs) == "0");
+        const char* deviceExchange = std::getenv("SPHFOAM_CUDA_DEVICE_EXCHANGE");
+        deviceExchange_ = !(deviceExchange && std::string(deviceExchange) == "0");
         limits_.resize(1);
         SPH_CUDA(cudaMemset(limits_.data(), 0, limits_.bytes()));
         setFluid(fluid);
@@ -517,8 +519,10 @@ public:
 
     //- The inlet's and outlet's exchange on the device (CudaOpenBoundary.H),
     //  then the fluid's work arrays and order as setFluid leaves them.
+    //  SPHFOAM_CUDA_DEVICE_EXCHANGE=0: declined (the host path, for comparison).
     bool exchangeOpenBoundaries(const OpenBoundaryRule& rule, long& entered, long& left) override
     {
+        if (!deviceExchange_) return false;
         dropGraph();
         n_ = openBoundary_.apply(rule, n_, CudaFluidArrays{x_, U_, rho_, mass_, id_}, entered, left);
         prepareFluid();
@@ -859,6 +863,7 @@ private:
     cudaStream_t stream_ = nullptr;               //!< the evaluation's (blocking: ordered with stream 0)
     cudaGraphExec_t evaluationGraph_ = nullptr;
     bool useGraphs_ = true;
+    bool deviceExchange_ = true;   //!< exchangeOpenBoundaries on the device (SPHFOAM_CUDA_DEVICE_EXCHANGE)
     int evaluations_ = 0;
     unsigned long long reportedPairs_ = 0;   //!< the device's pair counter at the last report
     DeviceArray<unsigned char> cubTemp_;
