@@ -72,6 +72,12 @@ public:
     //  it afresh here, as a restart from those folders would, so that a run
     //  and its restart step alike. Nothing by default.
     virtual void written() {}
+    //- True where the back end itself uses the limits of each step's first
+    //  evaluation (OpenBoundaryBackend's travel bound, ParallelBackend's
+    //  global reduction): the time loop then has them read every step, as
+    //  it does for an adjustable time step. Otherwise a fixed-dt run reads
+    //  them only every few steps (Integrator::advance's readLimits).
+    virtual bool needsStepLimits() const { return false; }
     //- Called by the time loop before each step: a parallel run migrates
     //  particles between ranks and rebuilds its ghosts here. Nothing by default.
     virtual void beginStep() {}

@@ -31,6 +31,8 @@ public:
     void beginStep() override { local_->beginStep(); }
     void written() override { local_->written(); }
     std::size_t countOutside() const override { return local_->countOutside(); }
+    //- Both decorators use the step's limits (see Backend).
+    bool needsStepLimits() const override { return true; }
 
 protected:
     std::unique_ptr<Backend> local_;

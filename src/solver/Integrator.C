@@ -12,10 +12,10 @@ std::unique_ptr<Integrator> Integrator::New(const std::string& name, int verletE
     throw FatalError("unknown integrator '" + name + "': valid are tvdRK3, symplectic, verlet");
 }
 
-StepLimits TvdRK3Integrator::advance(Backend& b, const ChooseDt& chooseDt)
+StepLimits TvdRK3Integrator::advance(Backend& b, const ChooseDt& chooseDt, bool readLimits)
 {
     b.saveState();
-    StepLimits limits = b.evaluate();
+    StepLimits limits = firstEvaluation(b, readLimits);
     const double dt = chooseDt(limits);
     b.rk3Stage(1.0, dt);
     b.evaluateRates();
@@ -25,10 +25,10 @@ StepLimits TvdRK3Integrator::advance(Backend& b, const ChooseDt& chooseDt)
     return limits;
 }
 
-StepLimits SymplecticIntegrator::advance(Backend& b, const ChooseDt& chooseDt)
+StepLimits SymplecticIntegrator::advance(Backend& b, const ChooseDt& chooseDt, bool readLimits)
 {
     b.saveState();
-    StepLimits limits = b.evaluate();
+    StepLimits limits = firstEvaluation(b, readLimits);
     const double dt = chooseDt(limits);
     b.symplecticPredict(dt);
     b.evaluateRates();
@@ -36,9 +36,9 @@ StepLimits SymplecticIntegrator::advance(Backend& b, const ChooseDt& chooseDt)
     return limits;
 }
 
-StepLimits VerletIntegrator::advance(Backend& b, const ChooseDt& chooseDt)
+StepLimits VerletIntegrator::advance(Backend& b, const ChooseDt& chooseDt, bool readLimits)
 {
-    StepLimits limits = b.evaluate();
+    StepLimits limits = firstEvaluation(b, readLimits);
     const double dt = chooseDt(limits);
     // The first step has no previous state: an Euler step starts the sequence.
     const bool euler = steps_ == 0 || (steps_ % eulerInterval_) == 0;

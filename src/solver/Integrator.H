@@ -29,7 +29,22 @@ public:
     //- One step; returns the limits evaluated at its start. Its later
     //  evaluations are Backend::evaluateRates(): their pairs are counted by
     //  the back end (a later evaluate() or takeUnreportedPairs()).
-    virtual StepLimits advance(Backend& backend, const ChooseDt& chooseDt) = 0;
+    //  readLimits false: the first evaluation is one as well, and chooseDt
+    //  gets empty limits (a fixed dt needs none). The CUDA back end then
+    //  steps without the host waiting on the device (evaluate() copies the
+    //  limits back); the state is the same to the bit.
+    virtual StepLimits advance(Backend& backend, const ChooseDt& chooseDt, bool readLimits) = 0;
+    StepLimits advance(Backend& backend, const ChooseDt& chooseDt) { return advance(backend, chooseDt, true); }
+
+protected:
+    static StepLimits firstEvaluation(Backend& b, bool readLimits)
+    {
+        if (readLimits) return b.evaluate();
+        b.evaluateRates();
+        return StepLimits();
+    }
+
+public:
 
     //- By name: tvdRK3, symplectic, verlet (an unknown name lists the valid ones).
     static std::unique_ptr<Integrator> New(const std::string& name, int verletEulerInterval = 40);
@@ -40,7 +55,8 @@ class TvdRK3Integrator final : public Integrator
 public:
     const char* name() const override { return "tvdRK3"; }
     int evaluationsPerStep() const override { return 3; }
-    StepLimits advance(Backend& b, const ChooseDt& chooseDt) override;
+    using Integrator::advance;
+    StepLimits advance(Backend& b, const ChooseDt& chooseDt, bool readLimits) override;
 };
 
 class SymplecticIntegrator final : public Integrator
@@ -48,7 +64,8 @@ class SymplecticIntegrator final : public Integrator
 public:
     const char* name() const override { return "symplectic"; }
     int evaluationsPerStep() const override { return 2; }
-    StepLimits advance(Backend& b, const ChooseDt& chooseDt) override;
+    using Integrator::advance;
+    StepLimits advance(Backend& b, const ChooseDt& chooseDt, bool readLimits) override;
 };
 
 class VerletIntegrator final : public Integrator
@@ -57,7 +74,8 @@ public:
     explicit VerletIntegrator(int eulerInterval) : eulerInterval_(eulerInterval) {}
     const char* name() const override { return "verlet"; }
     int evaluationsPerStep() const override { return 1; }
-    StepLimits advance(Backend& b, const ChooseDt& chooseDt) override;
+    using Integrator::advance;
+    StepLimits advance(Backend& b, const ChooseDt& chooseDt, bool readLimits) override;
 
 private:
     int eulerInterval_;

@@ -229,6 +229,7 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunO
     long lastLogStep = 0;
     std::cout << "Starting time loop\n" << std::endl;
 
+    StepLimits lastLimits;   //!< of the last step that read them
     std::signal(SIGINT, onStopSignal);
     std::signal(SIGTERM, onStopSignal);
     while (time.running())
@@ -237,7 +238,12 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunO
         // reorders at the same steps as one that went through.
         if (time.timeIndex() > 0 && time.timeIndex() % scene.reorderInterval == 0) backend->reorder();
         backend->beginStep();
-        const StepLimits limits = integrator->advance(*backend, chooseDt);
+        // A fixed dt needs no limits: they are read (a wait on the device for
+        // the CUDA back end) only every guard interval, for the log.
+        const bool readLimits = time.adjustTimeStep() || backend->needsStepLimits()
+                             || summary.steps % guards.interval == 0;
+        const StepLimits limits = integrator->advance(*backend, chooseDt, readLimits);
+        if (readLimits) lastLimits = limits;
         if (time.value() < scene.relaxDuration) backend->scaleVelocity(std::exp(-time.deltaT() / scene.relaxTimeScale));
         ++time;
         ++summary.steps;
@@ -250,7 +256,7 @@ RunSummary runSph(const ArgList& args, const BackendFactory& factory, const RunO
             const double simRate = (time.value() - time.startTime()) / std::max(now - loopStart, 1e-9);
             const double eta = simRate > 0 ? (time.endTime() - time.value()) / simRate : 0;
             std::cout << "Time = " << time.timeName() << "  deltaT = " << std::setprecision(4) << time.deltaT()
-                      << "  steps/s = " << std::setprecision(3) << rate << "  max|U| = " << limits.maxSpeed
+                      << "  steps/s = " << std::setprecision(3) << rate << "  max|U| = " << lastLimits.maxSpeed
                       << "  ETA " << std::fixed << std::setprecision(0) << eta << " s" << std::defaultfloat
                       << std::setprecision(6) << std::endl;
             if (const std::size_t out = backend->countOutside())
