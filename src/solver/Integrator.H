@@ -36,18 +36,17 @@ public:
     virtual StepLimits advance(Backend& backend, const ChooseDt& chooseDt, bool readLimits) = 0;
     StepLimits advance(Backend& backend, const ChooseDt& chooseDt) { return advance(backend, chooseDt, true); }
 
+    //- By name: tvdRK3, symplectic, verlet (an unknown name lists the valid ones).
+    static std::unique_ptr<Integrator> New(const std::string& name, int verletEulerInterval = 40);
+
 protected:
+    //- A step's first evaluation: with its limits read back, or as evaluateRates.
     static StepLimits firstEvaluation(Backend& b, bool readLimits)
     {
         if (readLimits) return b.evaluate();
         b.evaluateRates();
         return StepLimits();
     }
-
-public:
-
-    //- By name: tvdRK3, symplectic, verlet (an unknown name lists the valid ones).
-    static std::unique_ptr<Integrator> New(const std::string& name, int verletEulerInterval = 40);
 };
 
 class TvdRK3Integrator final : public Integrator

@@ -209,8 +209,8 @@ OpenBoundaryRule OpenBoundaryBackend::rule() const
 
 void OpenBoundaryBackend::rebuild()
 {
-    // Timed: on a GPU each rebuild is a download and an upload of the whole
-    // fluid, which the stepping-alone figure does not show apart.
+    // Timed: the stepping-alone figure does not show the rebuilds apart (on the
+    // host path each is a download and an upload of the whole fluid).
     const auto start = std::chrono::steady_clock::now();
     travel_ = 0;
     rebuildDue_ = false;

@@ -96,7 +96,7 @@ private:
     double travel_ = 0;       //!< bound of any particle's displacement since the last rebuild
     unsigned long long unreported_ = 0;   //!< pairs of back ends made again
     long entered_ = 0, left_ = 0, rebuilds_ = 0, steps_ = 0;
-    double rebuildSeconds_ = 0;   //!< wall time in rebuilds (the download, exchange and upload)
+    double rebuildSeconds_ = 0;   //!< wall time in rebuilds (exchange and back end update)
     bool firstOfStep_ = true;
     bool rebuildDue_ = false;   //!< after a write
 };
