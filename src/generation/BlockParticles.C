@@ -1,6 +1,6 @@
 #include "BlockParticles.H"
 
-#include "solver/OpenBoundaryBackend.H"
+#include "case/InletBuffer.H"
 
 #include "FluidBlock.H"
 #include "Wall.H"
@@ -75,7 +75,7 @@ void addInletBufferIfAny(const std::filesystem::path& caseDir, GeneratedCase& ou
     const auto schemes = caseDir / "system" / "sphSchemes";
     if (std::filesystem::exists(schemes, ec)) s.readSchemes(Dictionary::read(schemes));
     s.readBoundaries(b, out.patches);
-    out.inletBuffer = OpenBoundaryBackend::addInletBuffer(s, out.fluid);
+    out.inletBuffer = addInletBuffer(s, out.fluid);
 }
 } // namespace
 

@@ -10,7 +10,7 @@
 #pragma once
 
 #include "ParticleSet.H"
-#include "solver/SceneParameters.H"
+#include "case/SceneParameters.H"
 
 #include <filesystem>
 #include <string>

@@ -2,4 +2,4 @@
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.C)
 add_library(sphFoamGeneration STATIC ${sources})
 target_include_directories(sphFoamGeneration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sphFoamGeneration PUBLIC sphFoamSolver)
+target_link_libraries(sphFoamGeneration PUBLIC sphFoamCase)

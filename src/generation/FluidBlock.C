@@ -1,7 +1,7 @@
 #include "FluidBlock.H"
 
 #include "dictionary/Dictionary.H"
-#include "solver/SceneParameters.H"
+#include "case/SceneParameters.H"
 #include "sph/eos/Tait.H"
 
 #include <cmath>

@@ -11,7 +11,7 @@
 #pragma once
 
 #include "ParticleSet.H"
-#include "solver/LogLawProfile.H"
+#include "case/LogLawProfile.H"
 #include "primitives/Vec3.H"
 
 #include <string>

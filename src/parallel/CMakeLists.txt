@@ -4,4 +4,4 @@
 # MPI and builds apart, only when CMake finds it.
 add_library(sphFoamParallel STATIC Decomposition.C ProcessorCase.C)
 target_include_directories(sphFoamParallel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sphFoamParallel PUBLIC sphFoamSolver)
+target_link_libraries(sphFoamParallel PUBLIC sphFoamCase)

@@ -2,7 +2,7 @@
 
 #include "ParticleSet.H"
 #include "dictionary/Dictionary.H"
-#include "solver/SceneParameters.H"
+#include "case/SceneParameters.H"
 #include "util/NumberFormat.H"
 
 #include <algorithm>

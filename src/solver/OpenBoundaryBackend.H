@@ -21,12 +21,14 @@
 // rebuild comes when the fastest particle may have moved dx since the last:
 // the buffer then still covers R + dx upstream of x_in, and no fluid particle
 // lies more than ~dx past x_out (the domain must reach R beyond it).
-// Verlet is refused: its previous velocity does not survive a rebuild.
+// Verlet: the step after a rebuild is an Euler step (the previous velocity of a
+// particle that just came in is not known; see verletStep).
 #pragma once
 
 #include "BackendDecorator.H"
 #include "OpenBoundaryRule.H"
-#include "SceneParameters.H"
+#include "case/InletBuffer.H"
+#include "case/SceneParameters.H"
 #include "SphRun.H"
 
 #include "ParticleSet.H"
@@ -64,18 +66,6 @@ public:
     long entered() const { return entered_; }
     long left() const { return left_; }
     long rebuilds() const { return rebuilds_; }
-
-    //- The inlet's buffer particles of a fresh start (ids from firstId on).
-    static ParticleSet inletBuffer(const SceneParameters& scene, int columns, std::int64_t firstId);
-    //- Append the inlet's buffer to a fresh start's fluid (blockParticles, or
-    //  sphFoam on a start without one); FatalError where the domain has no
-    //  room for it upstream or fluid lies in its place. Returns its size.
-    static std::size_t addInletBuffer(const SceneParameters& scene, ParticleSet& fluid);
-    //- The inlet's discharge per unit width (m^2/s): the sum of u dx over the
-    //  buffer's layers (velocity (zMax - zMin) for a uniform inflow).
-    static double inflowRate(const SceneParameters& scene);
-    //- Columns of the buffer: nb dx >= R + 2 dx.
-    static int bufferColumnsFor(const SceneParameters& scene);
 
 private:
     void rebuild();

@@ -4,7 +4,7 @@
 #include "Integrator.H"
 #include "OpenBoundaryBackend.H"
 #include "FunctionObject.H"
-#include "ParticleFields.H"
+#include "case/ParticleFields.H"
 #include "RunTimeGuards.H"
 
 #include "error/RunTimeGuardError.H"
@@ -62,8 +62,8 @@ void printScene(const SceneParameters& s, const Backend& b, const Integrator& in
                       << s.inlet.profile.ks << " m";
         else
             std::cout << s.inlet.velocity << " m/s";
-        std::cout << ", layers z " << s.inlet.zMin << " to " << s.inlet.zMax << " m (q = " << OpenBoundaryBackend::inflowRate(s)
-                  << " m^2/s), a buffer of " << OpenBoundaryBackend::bufferColumnsFor(s)
+        std::cout << ", layers z " << s.inlet.zMin << " to " << s.inlet.zMax << " m (q = " << inflowRate(s)
+                  << " m^2/s), a buffer of " << bufferColumnsFor(s)
                   << " columns upstream (counted in the fluid above)\n";
     }
     if (s.hasOutlet) std::cout << "    outlet at x = " << s.outlet.x << " m: the fluid past it leaves\n";

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "Backend.H"
-#include "SceneParameters.H"
+#include "case/SceneParameters.H"
 
 #include <filesystem>
 #include <functional>

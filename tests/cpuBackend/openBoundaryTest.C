@@ -52,8 +52,8 @@ TEST_P(OpenBoundaryBuffer, movesAsImposedAndFeedsTheChannelAtItsRate)
     const int dimension = GetParam();
     const Scene c = dimension == 2 ? inflowChannel2D() : inflowChannel3D();
     const SceneParameters& s = c.scene;
-    const int nb = OpenBoundaryBackend::bufferColumnsFor(s);
-    const ParticleSet fresh = OpenBoundaryBackend::inletBuffer(s, nb, 0);
+    const int nb = bufferColumnsFor(s);
+    const ParticleSet fresh = inletBuffer(s, nb, 0);
     std::map<long, real> rhoAtLayer;   // the imposed density of each layer
     for (std::size_t i = 0; i < fresh.size(); ++i) rhoAtLayer[std::lround(fresh.x[i].z / s.dx * 2)] = fresh.rho[i];
     const int layers = int(rhoAtLayer.size());
@@ -115,7 +115,7 @@ TEST(OpenBoundaries, logLawInflowFeedsEachLayerAtItsSpeed)
         EXPECT_NEAR(phase, std::round(phase), 1e-6) << "z " << now.x[i].z;
         if (now.x[i].x >= s.inlet.x) ++crossedInLayer[std::lround(now.x[i].z / s.dx * 2)];
     }
-    EXPECT_EQ(buffer, std::size_t(OpenBoundaryBackend::bufferColumnsFor(s) * 10));
+    EXPECT_EQ(buffer, std::size_t(bufferColumnsFor(s) * 10));
     long expected = 0, crossed = 0;
     for (int k = 0; k < 10; ++k)
     {
@@ -127,7 +127,7 @@ TEST(OpenBoundaries, logLawInflowFeedsEachLayerAtItsSpeed)
     // The discharge the inlet reports: the layers' sum of u dx.
     double q = 0;
     for (int k = 0; k < 10; ++k) q += s.inlet.profile.u(s.inlet.zMin + (k + 0.5) * s.dx) * s.dx;
-    EXPECT_NEAR(OpenBoundaryBackend::inflowRate(s), q, 1e-6 * q);
+    EXPECT_NEAR(inflowRate(s), q, 1e-6 * q);
 }
 
 TEST(OpenBoundaries, outletRemovesTheFluidPastItAndTheBooksBalance)
@@ -136,7 +136,7 @@ TEST(OpenBoundaries, outletRemovesTheFluidPastItAndTheBooksBalance)
     const ChannelRun r = run(c, 600);   // 0.12 s
     ParticleSet now;
     r.backend->download(now);
-    const std::size_t buffer = std::size_t(OpenBoundaryBackend::bufferColumnsFor(c.scene) * 10);
+    const std::size_t buffer = std::size_t(bufferColumnsFor(c.scene) * 10);
     EXPECT_GT(r.backend->left(), 0);
     // Every particle accounted for: the start's fluid + what came in - what left.
     EXPECT_EQ(long(now.size() - buffer), long(c.fluid.size()) + r.backend->entered() - r.backend->left());

@@ -6,7 +6,7 @@
 #include "ParticleSet.H"
 #include "solver/Backend.H"
 #include "solver/Integrator.H"
-#include "solver/SceneParameters.H"
+#include "case/SceneParameters.H"
 
 #include <gtest/gtest.h>
 

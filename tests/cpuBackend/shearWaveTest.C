@@ -12,7 +12,7 @@
 
 #include "solver/Backend.H"
 #include "solver/Integrator.H"
-#include "solver/SceneParameters.H"
+#include "case/SceneParameters.H"
 #include "sph/timeStep/TimeStepLimits.H"
 
 #include <gtest/gtest.h>

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "ParticleSet.H"
-#include "solver/SceneParameters.H"
+#include "case/SceneParameters.H"
 #include "sph/eos/Tait.H"
 
 #include <cmath>

@@ -84,12 +84,12 @@ TEST(CudaOpenBoundary, theBackEndExchangesOnTheDevice)
     // has crossed: one particle per layer becomes fluid, and its successor
     // comes nb dx upstream with the id + the buffer's size.
     Scene c = inflowChannel2D();
-    const std::size_t bufferSize = OpenBoundaryBackend::addInletBuffer(c.scene, c.fluid);
+    const std::size_t bufferSize = addInletBuffer(c.scene, c.fluid);
     auto gpu = makeCudaBackend(c.scene, c.fluid, c.boundary);
     OpenBoundaryRule rule;
     rule.hasInlet = rule.hasOutlet = true;
     rule.inletX = c.scene.inlet.x - c.scene.dx;
-    rule.shift = OpenBoundaryBackend::bufferColumnsFor(c.scene) * c.scene.dx;
+    rule.shift = bufferColumnsFor(c.scene) * c.scene.dx;
     rule.idStep = std::int64_t(bufferSize);
     rule.outletX = c.scene.outlet.x;
     long entered = -1, left = -1;
@@ -108,7 +108,7 @@ TEST(CudaOpenBoundary, theBackEndExchangesOnTheDevice)
         {
             ++fresh;
             EXPECT_TRUE(inflow);
-            EXPECT_NEAR(after.x[i].x, c.scene.inlet.x - (0.5 + OpenBoundaryBackend::bufferColumnsFor(c.scene)) * c.scene.dx, 1e-9);
+            EXPECT_NEAR(after.x[i].x, c.scene.inlet.x - (0.5 + bufferColumnsFor(c.scene)) * c.scene.dx, 1e-9);
         }
         else if (!inflow && after.x[i].x < c.scene.inlet.x)
             ++crossed;   // was column 0 of the buffer

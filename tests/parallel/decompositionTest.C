@@ -6,7 +6,7 @@
 #include "ParticleSet.H"
 #include "dictionary/Dictionary.H"
 #include "error/error.H"
-#include "solver/SceneParameters.H"
+#include "case/SceneParameters.H"
 
 #include <gtest/gtest.h>
 

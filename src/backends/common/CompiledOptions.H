@@ -11,7 +11,7 @@
 #include "sph/options/SchemeOptions.H"
 #include "sph/pair/FluidPair.H"
 
-#include "solver/SceneParameters.H"
+#include "case/SceneParameters.H"
 
 #include <string>
 #include <type_traits>

@@ -7,7 +7,7 @@
 #include "sph/boundary/LennardJonesMonaghan1994.H"
 #include "sph/friction/Friction.H"
 
-#include "solver/SceneParameters.H"
+#include "case/SceneParameters.H"
 
 #include "ParticleSet.H"
 #include "error/error.H"

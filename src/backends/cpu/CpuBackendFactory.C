@@ -1,7 +1,7 @@
 #include "CpuBackendFactory.H"
 
 #include "solver/Backend.H"
-#include "solver/SceneParameters.H"
+#include "case/SceneParameters.H"
 
 namespace sphFoam
 {

@@ -45,7 +45,7 @@
 #include "WallTables.H"
 
 #include "solver/Backend.H"
-#include "solver/SceneParameters.H"
+#include "case/SceneParameters.H"
 
 #include "CellList.H"
 #include "RowCursor.H"

@@ -3,7 +3,7 @@
 #include "CompiledOptions.H"
 
 #include "solver/Backend.H"
-#include "solver/SceneParameters.H"
+#include "case/SceneParameters.H"
 
 #include "error/error.H"
 

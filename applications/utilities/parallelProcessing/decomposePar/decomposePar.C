@@ -14,7 +14,7 @@
 #include "dictionary/Dictionary.H"
 #include "error/error.H"
 #include "log/Banner.H"
-#include "solver/SceneParameters.H"
+#include "case/SceneParameters.H"
 #include "timeFolders/TimeFolderReader.H"
 #include "util/AtomicFile.H"
 

@@ -11,8 +11,8 @@
 #include "dictionary/Dictionary.H"
 #include "error/error.H"
 #include "postProcessing/TableFile.H"
-#include "solver/ParticleFields.H"
-#include "solver/SceneParameters.H"
+#include "case/ParticleFields.H"
+#include "case/SceneParameters.H"
 #include "util/AtomicFile.H"
 
 #include <algorithm>

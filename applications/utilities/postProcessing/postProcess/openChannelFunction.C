@@ -7,8 +7,8 @@
 
 #include "error/error.H"
 #include "postProcessing/TableFile.H"
-#include "solver/ParticleFields.H"
-#include "solver/SceneParameters.H"
+#include "case/ParticleFields.H"
+#include "case/SceneParameters.H"
 #include "util/AtomicFile.H"
 
 #include <cmath>

@@ -6,7 +6,7 @@
 #include "dictionary/Dictionary.H"
 #include "error/error.H"
 #include "log/Banner.H"
-#include "solver/ParticleFields.H"
+#include "case/ParticleFields.H"
 #include "timeFolders/TimeFolderWriter.H"
 #include "util/AtomicFile.H"
 #include "vtk/VtkSeriesWriter.H"

@@ -1,0 +1,77 @@
+#include "InletBuffer.H"
+
+#include "error/error.H"
+#include "sph/eos/Tait.H"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace sphFoam
+{
+double inflowRate(const SceneParameters& scene)
+{
+    // One column of the buffer per unit width: sum of u dx over its layers.
+    const ParticleSet column = inletBuffer(scene, 1, 0);
+    double q = 0;
+    for (const rvec& U : column.U) q += double(U.x) * scene.dx;
+    const double across = scene.dimension == 3 ? std::floor((scene.inlet.yMax - scene.inlet.yMin) / scene.dx + 1e-9) : 1;
+    return q / across;
+}
+
+int bufferColumnsFor(const SceneParameters& scene)
+{
+    return int(std::ceil(scene.interactionRadius() / scene.dx - 1e-9)) + 2;
+}
+
+ParticleSet inletBuffer(const SceneParameters& scene, int columns, std::int64_t firstId)
+{
+    const InletParameters& in = scene.inlet;
+    const double dx = scene.dx;
+    auto layers = [&](double lo, double hi) { return long(std::floor((hi - lo) / dx + 1e-9)); };
+    const long nz = layers(in.zMin, in.zMax);
+    const long ny = scene.dimension == 3 ? layers(in.yMin, in.yMax) : 1;
+    const TaitEquationOfState eos(scene.rho0, scene.cs, scene.gamma);
+    const real mass = real(scene.rho0 * std::pow(dx, scene.dimension));
+    ParticleSet buffer("fluid");
+    buffer.reserve(std::size_t(columns * ny * nz));
+    std::int64_t id = firstId;
+    for (long k = 0; k < nz; ++k)
+        for (long j = 0; j < ny; ++j)
+            for (int c = 0; c < columns; ++c)
+            {
+                const double z = in.zMin + (double(k) + 0.5) * dx;
+                const double y = scene.dimension == 3 ? in.yMin + (double(j) + 0.5) * dx : 0.0;
+                // Hydrostatic below zMax, as a fluid box's default free surface.
+                const double p = std::max(0.0, scene.rho0 * -scene.g.z * (in.zMax - z));
+                buffer.push_back(dvec(in.x - (c + 0.5) * dx, y, z), rvec(real(in.velocityAt(z)), 0, 0),
+                                 real(eos.density(p)), real(p), mass, ParticleSet::inflowPatch, id++);
+            }
+    return buffer;
+}
+
+std::size_t addInletBuffer(const SceneParameters& scene, ParticleSet& fluid)
+{
+    const InletParameters& in = scene.inlet;
+    const int nb = bufferColumnsFor(scene);
+    const double back = in.x - nb * scene.dx;
+    if (scene.lower.x > back)
+        throw FatalError("constant/boundaryProperties: the inlet at x = " + std::to_string(in.x) + " needs its buffer of "
+                         + std::to_string(nb) + " columns (to x = " + std::to_string(back)
+                         + ") inside the domain, which starts at x = " + std::to_string(scene.lower.x)
+                         + ": extend blockParticlesDict's domain upstream");
+    std::int64_t firstId = 0;
+    for (std::size_t i = 0; i < fluid.size(); ++i)
+    {
+        firstId = std::max(firstId, fluid.id[i] + 1);
+        // The fluid must leave the buffer's place empty.
+        if (fluid.x[i].x < in.x && fluid.x[i].x > back && fluid.x[i].z > in.zMin && fluid.x[i].z < in.zMax)
+            throw FatalError("fluid particle " + std::to_string(fluid.id[i]) + " at x = " + std::to_string(fluid.x[i].x)
+                             + " lies in the inlet's buffer (x from " + std::to_string(back) + " to "
+                             + std::to_string(in.x) + "): start the fluid blocks at the inlet plane");
+    }
+    const ParticleSet buffer = inletBuffer(scene, nb, firstId);
+    for (std::size_t i = 0; i < buffer.size(); ++i) fluid.push_back(buffer.particle(i));
+    return buffer.size();
+}
+} // namespace sphFoam

@@ -1,0 +1,29 @@
+// The inlet's buffer of a case (doc/physics.md §7.1): imposed particles on the
+// fluid lattice upstream of the inlet plane, columns at x_in - (j + 1/2) dx for
+// j < nb with nb dx >= R + 2 dx, layers as a fluid box from zMin to zMax,
+// moving at the inflow velocity with a hydrostatic density. blockParticles
+// builds it with the start; the time loop's OpenBoundaryBackend renews it.
+// Here, apart from the time loop, so that generation needs only the case.
+#pragma once
+
+#include "SceneParameters.H"
+
+#include "ParticleSet.H"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace sphFoam
+{
+//- The inlet's buffer particles of a fresh start (ids from firstId on).
+ParticleSet inletBuffer(const SceneParameters& scene, int columns, std::int64_t firstId);
+//- Append the inlet's buffer to a fresh start's fluid (blockParticles, or
+//  sphFoam on a start without one); FatalError where the domain has no room
+//  for it upstream or fluid lies in its place. Returns its size.
+std::size_t addInletBuffer(const SceneParameters& scene, ParticleSet& fluid);
+//- The inlet's discharge per unit width (m^2/s): the sum of u dx over the
+//  buffer's layers (velocity (zMax - zMin) for a uniform inflow).
+double inflowRate(const SceneParameters& scene);
+//- Columns of the buffer: nb dx >= R + 2 dx.
+int bufferColumnsFor(const SceneParameters& scene);
+} // namespace sphFoam
