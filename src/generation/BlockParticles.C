@@ -2,16 +2,12 @@
 
 #include "case/InletBuffer.H"
 
-#include "FluidBlock.H"
-#include "Wall.H"
+#include "BlockLayout.H"
 
-#include "CellGrid.H"
 #include "CellList.H"
-#include "dictionary/Dictionary.H"
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <set>
 #include <sstream>
 #include <tuple>
@@ -79,64 +75,66 @@ void addInletBufferIfAny(const std::filesystem::path& caseDir, GeneratedCase& ou
 }
 } // namespace
 
-GeneratedCase generateBlockParticles(const std::filesystem::path& caseDir)
+namespace
 {
-    const auto dictPath = caseDir / "system" / "blockParticlesDict";
-    std::error_code ec;
-    if (!std::filesystem::exists(dictPath, ec)) throw FatalError("cannot find " + dictPath.string());
-    const Dictionary dict = Dictionary::read(dictPath);
-
-    GeneratedCase out;
-    SceneParameters& s = out.scene;
+void readSpacing(const Dictionary& dict, BlockLayout& L, const std::filesystem::path& caseDir)
+{
+    SceneParameters& s = L.scene;
     s.readTransport(caseDir);
     s.dimension = dict.getCheck<int>("dimension", [](int v) { return v == 2 || v == 3; }, "2 or 3");
     s.dx = dict.getCheck<double>("dx", positive, "a positive scalar (fluid particle spacing, m)");
     s.dxc = dict.getCheck<double>("dxc", positive, "a positive scalar (boundary particle spacing, m)");
     if (s.dxc > s.dx)
         dict.fatal("dxc", "must not exceed dx (" + formatScalar(s.dx) + "): the wall would leak; the paper uses dxc = 0.4 dx");
-    const double wallGap = dict.found("wallGap")
+    L.wallGap = dict.found("wallGap")
         ? dict.getCheck<double>("wallGap", [](double v) { return v >= 0; }, "a non-negative distance (m)") : 0.5 * s.dx;
+}
 
-    // Walls
+//- The walls (and the patch names, in their order of first use) and each
+//  wall's particles with their extent.
+void readWalls(const Dictionary& dict, BlockLayout& L, std::vector<std::string>& patches)
+{
     const Dictionary& wallsDict = dict.subDict("walls");
-    std::vector<Wall> walls;
     for (const auto& e : wallsDict.entries())
     {
         if (!e.isDict()) wallsDict.fatalExpects(e.keyword(), "a wall sub-dictionary { type line; points (...); }");
-        walls.push_back(Wall::read(e.keyword(), e.dict(), s.dimension));
-        if (std::find(out.patches.begin(), out.patches.end(), walls.back().patch) == out.patches.end())
-            out.patches.push_back(walls.back().patch);
+        L.walls.push_back(Wall::read(e.keyword(), e.dict(), L.scene.dimension));
+        if (std::find(patches.begin(), patches.end(), L.walls.back().patch) == patches.end())
+            patches.push_back(L.walls.back().patch);
     }
-    if (walls.empty()) dict.fatal("walls", "needs at least one wall");
+    if (L.walls.empty()) dict.fatal("walls", "needs at least one wall");
+    for (const auto& w : L.walls)
+    {
+        L.wallPoints.push_back(w.generate(L.scene.dxc));
+        for (const auto& p : L.wallPoints.back())
+            for (int a = 0; a < 3; ++a)
+            {
+                L.wallLower[a] = std::min(L.wallLower[a], p[a]);
+                L.wallUpper[a] = std::max(L.wallUpper[a], p[a]);
+            }
+    }
+}
 
-    // Fluid blocks
+void readBlocks(const Dictionary& dict, BlockLayout& L)
+{
     const Dictionary& fluidDict = dict.subDict("fluid");
-    std::vector<FluidBlock> blocks;
     for (const auto& e : fluidDict.entries())
     {
         if (!e.isDict()) fluidDict.fatalExpects(e.keyword(), "a fluid block sub-dictionary { type box; min (..); max (..); }");
-        blocks.push_back(FluidBlock::read(e.keyword(), e.dict(), s.dimension));
-        for (std::size_t b = 0; b + 1 < blocks.size(); ++b)
-            if (blocks.back().overlaps(blocks[b], s.dimension))
-                fluidDict.fatal(e.keyword(), "overlaps fluid block '" + blocks[b].name + "'");
+        L.blocks.push_back(FluidBlock::read(e.keyword(), e.dict(), L.scene.dimension));
+        for (std::size_t b = 0; b + 1 < L.blocks.size(); ++b)
+            if (L.blocks.back().overlaps(L.blocks[b], L.scene.dimension))
+                fluidDict.fatal(e.keyword(), "overlaps fluid block '" + L.blocks[b].name + "'");
     }
-    if (blocks.empty()) dict.fatal("fluid", "needs at least one fluid block");
+    if (L.blocks.empty()) dict.fatal("fluid", "needs at least one fluid block");
+}
 
-    // Wall particles and their extent
-    std::vector<dvec> wx;
-    std::vector<int> wpatch;
-    dvec wlo(1e300, 1e300, 1e300), whi(-1e300, -1e300, -1e300);
-    std::vector<std::vector<dvec>> wallPoints;
-    for (const auto& w : walls)
-    {
-        wallPoints.push_back(w.generate(s.dxc));
-        for (const auto& p : wallPoints.back())
-            for (int a = 0; a < 3; ++a) { wlo[a] = std::min(wlo[a], p[a]); whi[a] = std::max(whi[a], p[a]); }
-    }
-
-    // Domain: given, or the extent of walls and fluid with a margin of a few dx.
-    dvec lo = wlo, hi = whi;
-    for (const auto& b : blocks)
+//- The domain: given, or the extent of walls and fluid with a margin of a few dx.
+void readDomain(const Dictionary& dict, BlockLayout& L)
+{
+    SceneParameters& s = L.scene;
+    dvec lo = L.wallLower, hi = L.wallUpper;
+    for (const auto& b : L.blocks)
         for (int a = 0; a < 3; ++a) { lo[a] = std::min(lo[a], b.min[a]); hi[a] = std::max(hi[a], b.max[a]); }
     const double margin = 3 * s.dx;
     for (int a = 0; a < 3; ++a) { lo[a] -= margin; hi[a] += margin; }
@@ -160,109 +158,43 @@ GeneratedCase generateBlockParticles(const std::filesystem::path& caseDir)
     }
     s.lower = lo;
     s.upper = hi;
+    L.tol = 1e-9 * std::max(1.0, std::abs(hi.x - lo.x) + std::abs(hi.z - lo.z));
+}
 
-    // The domain box holds every particle along its non-periodic axes (sphFoam's
-    // guard stops a run with particles outside it): refuse, before anything is
-    // filled or written, a box turned inside out, a wall or a fluid block that
-    // leaves it, and a block longer than its period.
-    const char* axisName = "xyz";
-    const auto active = [&](int a) { return !(s.dimension == 2 && a == 1); };
-    const auto box = [&](int a) {
-        return "the domain box spans " + std::string(1, axisName[a]) + " " + formatScalar(lo[a]) + " .. " + formatScalar(hi[a]);
-    };
-    const Dictionary* domainDict = dict.findDict("domain");
-    for (int a = 0; a < 3; ++a)
-        if (active(a) && !(hi[a] > lo[a]))
-            (domainDict ? *domainDict : dict).fatal(domainDict ? "upper" : "walls",
-                "the domain's upper bound must exceed its lower bound along " + std::string(1, axisName[a]) + " ("
-                + box(a) + ")");
-    const double tol = 1e-9 * std::max(1.0, std::abs(hi.x - lo.x) + std::abs(hi.z - lo.z));
-    for (std::size_t w = 0; w < walls.size(); ++w)
-        for (const auto& p : wallPoints[w])
-            for (int a = 0; a < 3; ++a)
-            {
-                if (!active(a) || s.periodic[a] || (p[a] >= lo[a] - tol && p[a] <= hi[a] + tol)) continue;
-                walls[w].dict->fatal(walls[w].type == "line" ? "points" : "origin",
-                    "puts wall '" + walls[w].name + "' outside the domain box: it reaches " + std::string(1, axisName[a])
-                    + " = " + formatScalar(p[a]) + " but " + box(a) + " (extend the domain's "
-                    + (p[a] < lo[a] ? "lower" : "upper") + " bound, or shorten the wall)");
-            }
-    for (const auto& b : blocks)
-        for (int a = 0; a < 3; ++a)
+//- The boundary particles of every wall, one where walls meet (shared
+//  corners) or a wall meets its periodic image: the first wall's patch keeps it.
+void buildBoundary(const BlockLayout& L, const CellGrid& grid, GeneratedCase& out)
+{
+    const double tol = 1e-3 * L.scene.dxc;
+    std::set<std::tuple<long, long, long>> seen;
+    for (std::size_t w = 0; w < L.walls.size(); ++w)
+    {
+        const auto name = std::find(out.patches.begin(), out.patches.end(), L.walls[w].patch);
+        const int patch = int(name - out.patches.begin());
+        for (const auto& point : L.wallPoints[w])
         {
-            if (!active(a)) continue;
-            if (s.periodic[a])
-            {
-                if (b.max[a] - b.min[a] > hi[a] - lo[a] + tol)
-                    b.dict->fatal("max", "fluid block '" + b.name + "' is longer along " + std::string(1, axisName[a])
-                                  + " (" + formatScalar(b.max[a] - b.min[a]) + " m) than the period ("
-                                  + formatScalar(hi[a] - lo[a]) + " m): its particles would overlap their images");
+            const dvec p = canonical(point, grid, tol);
+            if (!seen.insert(std::make_tuple(std::lround(p.x / tol), std::lround(p.y / tol), std::lround(p.z / tol))).second)
                 continue;
-            }
-            if (b.min[a] < lo[a] - tol || b.max[a] > hi[a] + tol)
-            {
-                const bool above = b.max[a] > hi[a] + tol;
-                b.dict->fatal(above ? "max" : "min",
-                    "puts fluid block '" + b.name + "' outside the domain box: the block spans "
-                    + std::string(1, axisName[a]) + " " + formatScalar(b.min[a]) + " .. " + formatScalar(b.max[a])
-                    + " but " + box(a) + " (" + (above ? "raise the domain's upper" : "lower the domain's lower")
-                    + " bound" + (above && a == 2 ? ", with head room above the free surface" : "") + ")");
-            }
+            Particle q;
+            q.x = p;
+            q.patch = patch;
+            q.id = std::int64_t(out.boundary.size());
+            out.boundary.push_back(q);
         }
-
-    const CellGrid grid(lo, hi, std::max(s.dx, wallGap) * 1.0001, s.dimension, s.periodic);
-
-    for (std::size_t w = 0; w < walls.size(); ++w)
-    {
-        const int patch = int(std::find(out.patches.begin(), out.patches.end(), walls[w].patch) - out.patches.begin());
-        for (const auto& p : wallPoints[w]) { wx.push_back(p); wpatch.push_back(patch); }
     }
-    // One particle where walls meet (shared corners) or a wall meets its periodic
-    // image; the first wall's patch keeps it.
-    {
-        const double tol = 1e-3 * s.dxc;
-        std::set<std::tuple<long, long, long>> seen;
-        std::vector<dvec> kept;
-        std::vector<int> keptPatch;
-        for (std::size_t i = 0; i < wx.size(); ++i)
-        {
-            const dvec p = canonical(wx[i], grid, tol);
-            if (seen.insert(std::make_tuple(std::lround(p.x / tol), std::lround(p.y / tol), std::lround(p.z / tol))).second)
-            {
-                kept.push_back(p);
-                keptPatch.push_back(wpatch[i]);
-            }
-        }
-        wx.swap(kept);
-        wpatch.swap(keptPatch);
-    }
-    for (std::size_t i = 0; i < wx.size(); ++i)
-    {
-        Particle q;
-        q.x = wx[i];
-        q.patch = wpatch[i];
-        q.id = std::int64_t(i);
-        out.boundary.push_back(q);
-    }
+}
 
-    // Fluid must lie inside the walls' extent along the axes they span.
-    for (const auto& b : blocks)
-        for (int a = 0; a < 3; ++a)
-        {
-            if (s.periodic[a] || (s.dimension == 2 && a == 1) || whi[a] - wlo[a] < s.dx) continue;
-            if (b.min[a] < wlo[a] - 1e-9 || b.max[a] > whi[a] + 1e-9)
-                b.dict->fatal("min", "puts fluid block '" + b.name + "' outside every wall along "
-                              + std::string(1, "xyz"[a]) + " (walls span " + formatScalar(wlo[a]) + " .. "
-                              + formatScalar(whi[a]) + ")");
-        }
-
-    // Fill the blocks, dropping particles too close to a wall.
+//- Fill the blocks, dropping particles too close to a wall.
+void fillBlocks(const BlockLayout& L, const CellGrid& grid, GeneratedCase& out)
+{
     CellList wallCells;
     wallCells.build(out.boundary.x, grid);
-    for (const auto& b : blocks)
+    const double gap2 = L.wallGap * L.wallGap;
+    for (const auto& b : L.blocks)
     {
         ParticleSet block("fluid");
-        b.fill(block, s);
+        b.fill(block, L.scene);
         const std::size_t before = out.fluid.size();
         for (std::size_t i = 0; i < block.size(); ++i)
         {
@@ -271,7 +203,7 @@ GeneratedCase generateBlockParticles(const std::filesystem::path& caseDir)
             block.x[i] = xi;
             bool nearWall = false;
             wallCells.forEachNeighbour(xi, [&](int j, const dvec& shift) {
-                if (magSqr(xi - (out.boundary.x[j] + shift)) < wallGap * wallGap) nearWall = true;
+                if (magSqr(xi - (out.boundary.x[j] + shift)) < gap2) nearWall = true;
             });
             if (nearWall) { ++out.droppedNearWalls; continue; }
             Particle q = block.particle(i);
@@ -280,73 +212,32 @@ GeneratedCase generateBlockParticles(const std::filesystem::path& caseDir)
         }
         if (out.fluid.size() == before)
             b.dict->fatal("max", "fluid block '" + b.name + "' holds no particle (smaller than dx = "
-                          + formatScalar(s.dx) + " or entirely within wallGap of a wall)");
+                          + formatScalar(L.scene.dx) + " or entirely within wallGap of a wall)");
     }
+}
+} // namespace
 
-    // Every fluid column has a wall below it (along gravity): a wall that stops
-    // short of the fluid (a bed shorter than the period, a tank floor narrower
-    // than its water) or lies above it lets the fluid fall out of the domain.
-    int down = -1;
-    for (int a = 0; a < 3; ++a)
-        if (active(a) && std::abs(s.g[a]) > 0 && (down < 0 || std::abs(s.g[a]) > std::abs(s.g[down]))) down = a;
-    if (down >= 0 && !out.fluid.empty())
-    {
-        const double up = s.g[down] < 0 ? 1.0 : -1.0;   // height = up * x[down]
-        std::vector<int> across;
-        for (int a = 0; a < 3; ++a)
-            if (active(a) && a != down) across.push_back(a);
-        const auto column = [&](const dvec& x, int a) { return long(std::floor((x[a] - lo[a]) / s.dx)); };
-        const auto wrapColumn = [&](long c, int a) {
-            if (!s.periodic[a]) return c;
-            const long n = std::max(1L, std::lround((hi[a] - lo[a]) / s.dx));
-            return ((c % n) + n) % n;
-        };
-        // The lowest wall particle in each column (dx wide) across gravity.
-        std::map<std::pair<long, long>, double> lowestWall;
-        for (std::size_t w = 0; w < walls.size(); ++w)
-        {
-            for (const auto& p0 : wallPoints[w])
-            {
-                dvec p = p0;
-                grid.wrap(p);
-                const std::pair<long, long> key(wrapColumn(column(p, across[0]), across[0]),
-                                                across.size() > 1 ? wrapColumn(column(p, across[1]), across[1]) : 0);
-                const auto it = lowestWall.find(key);
-                if (it == lowestWall.end() || up * p[down] < it->second) lowestWall[key] = up * p[down];
-            }
-        }
-        for (std::size_t i = 0; i < out.fluid.size(); ++i)
-        {
-            const dvec& x = out.fluid.x[i];
-            const long c0 = column(x, across[0]), c1 = across.size() > 1 ? column(x, across[1]) : 0;
-            bool bounded = false;
-            for (long d0 = -1; d0 <= 1 && !bounded; ++d0)
-                for (long d1 = (across.size() > 1 ? -1 : 0); d1 <= (across.size() > 1 ? 1 : 0) && !bounded; ++d1)
-                {
-                    const std::pair<long, long> key(wrapColumn(c0 + d0, across[0]),
-                                                    across.size() > 1 ? wrapColumn(c1 + d1, across[1]) : 0);
-                    const auto it = lowestWall.find(key);
-                    if (it != lowestWall.end() && it->second <= up * x[down] + 1e-9) bounded = true;
-                }
-            if (bounded) continue;
-            // The block the particle came from (ids run block by block).
-            std::string where;
-            for (int a : across) where += std::string(where.empty() ? "" : ", ") + axisName[a] + " = " + formatScalar(x[a]);
-            const FluidBlock* from = &blocks.front();
-            for (const auto& b : blocks)
-            {
-                bool inside = true;
-                for (int a = 0; a < 3; ++a)
-                    if (active(a) && !s.periodic[a] && (x[a] < b.min[a] - tol || x[a] > b.max[a] + tol)) inside = false;
-                if (inside) { from = &b; break; }
-            }
-            from->dict->fatal("min", "fluid block '" + from->name + "' has no wall below it (along gravity, "
-                              + std::string(1, axisName[down]) + ") at " + where
-                              + ": no wall bounds the fluid there, it would fall out of the domain (extend a wall "
-                              "under the whole block" + (s.periodic[across[0]] ? ", the bed over the whole period" : "")
-                              + ")");
-        }
-    }
+GeneratedCase generateBlockParticles(const std::filesystem::path& caseDir)
+{
+    const auto dictPath = caseDir / "system" / "blockParticlesDict";
+    std::error_code ec;
+    if (!std::filesystem::exists(dictPath, ec)) throw FatalError("cannot find " + dictPath.string());
+    const Dictionary dict = Dictionary::read(dictPath);
+
+    GeneratedCase out;
+    BlockLayout layout{dict, out.scene};
+    readSpacing(dict, layout, caseDir);
+    readWalls(dict, layout, out.patches);
+    readBlocks(dict, layout);
+    readDomain(dict, layout);
+    checkInsideDomain(layout);
+
+    const SceneParameters& s = out.scene;
+    const CellGrid grid(s.lower, s.upper, std::max(s.dx, layout.wallGap) * 1.0001, s.dimension, s.periodic);
+    buildBoundary(layout, grid, out);
+    checkFluidWithinWalls(layout);
+    fillBlocks(layout, grid, out);
+    checkWallBelowFluid(layout, grid, out.fluid);
     addInletBufferIfAny(caseDir, out);
     return out;
 }
