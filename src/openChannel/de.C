@@ -17,11 +17,11 @@ namespace openChannel
 double effectiveDistance(double Ce, double dx) { return Ce * dx; }
 
 // Eq. 23: C_rough (a ln(d_e/ks) + b)² − g S0 (H − d_e) = 0
-double effectiveDistanceFromCrough(double Crough, double a, double b, double ks, double S0, double H)
+double effectiveDistanceFromCrough(double Crough, double a, double b, double ks, double S0, double H, double g)
 {
     const auto f = [&](double d) {
         const double v = profileVelocity(d, a, b, ks);
-        return Crough * v * v - gravity * S0 * (H - d);
+        return Crough * v * v - g * S0 * (H - d);
     };
     // Lower end of the physical branch: where Eq. 19's velocity is zero.
     double lo = ks * std::exp(-b / a);

@@ -1,6 +1,8 @@
 // Effective distance d_e of the friction stress (doc/physics.md §4.7, Eqs. 23, 24).
 #pragma once
 
+#include "openChannelConstants.H"
+
 namespace sphFoam
 {
 namespace openChannel
@@ -12,6 +14,7 @@ double effectiveDistance(double Ce, double dx);
 // On d_e in (ks e^{−b/a}, H) the left side rises from 0 and the right side falls
 // to 0, so that branch has exactly one root (the physical one, where the profile
 // velocity of Eq. 19 at d_e is positive). Throws FatalError when the branch is empty.
-double effectiveDistanceFromCrough(double Crough, double a, double b, double ks, double S0, double H);
+double effectiveDistanceFromCrough(double Crough, double a, double b, double ks, double S0, double H,
+                                   double g = gravity);
 } // namespace openChannel
 } // namespace sphFoam

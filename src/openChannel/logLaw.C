@@ -15,6 +15,6 @@ double logLawVelocity(double z, double vstar, double ks) { return vstar * (std::
 double logLawMeanVelocity(double vstar, double Rh, double ks) { return vstar / kappa * std::log(11 * Rh / ks); }
 
 // Eq. 14: τ(z)/ρ = g (H − z) S0
-double shearStress(double z, double H, double S0) { return gravity * (H - z) * S0; }
+double shearStress(double z, double H, double S0, double g) { return g * (H - z) * S0; }
 } // namespace openChannel
 } // namespace sphFoam

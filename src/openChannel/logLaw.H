@@ -1,6 +1,8 @@
 // Rough-bed logarithmic law of the wall and its depth average (doc/physics.md §4.3, Eqs. 12-14).
 #pragma once
 
+#include "openChannelConstants.H"
+
 namespace sphFoam
 {
 namespace openChannel
@@ -12,6 +14,6 @@ double logLawVelocity(double z, double vstar, double ks);
 double logLawMeanVelocity(double vstar, double Rh, double ks);
 
 // Eq. 14: τ(z)/ρ = g (H − z) S0
-double shearStress(double z, double H, double S0);
+double shearStress(double z, double H, double S0, double g = gravity);
 } // namespace openChannel
 } // namespace sphFoam

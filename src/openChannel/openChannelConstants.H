@@ -7,7 +7,10 @@ namespace openChannel
 {
 //- von Kármán constant κ (doc/physics.md §1.1; Eqs. 12, 13, 15, 27, 30).
 constexpr double kappa = 0.4;
-//- Gravitational acceleration g (m/s²) of the paper's hydraulics.
+//- Standard gravity (m/s²): the default g of the open-channel formulas (v*,
+//  Fr, nu_t, ks <-> n, d_e, C_rough) for a caller that has no scene: the design
+//  procedure, which writes the case's constant/g from it. A caller that has a
+//  case (postProcess, the openChannel function object) passes the case's |g|.
 constexpr double gravity = 9.81;
 } // namespace openChannel
 } // namespace sphFoam

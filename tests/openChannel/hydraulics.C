@@ -91,6 +91,27 @@ TEST(openChannelHydraulics, parabolicNut)
     EXPECT_NEAR(diffusionTime(H, S0, a), 4 * a / (9.81 * S0), 1e-12);
 }
 
+// g is a parameter of every formula that has one (a case's constant/g, e.g. the
+// Moon's 1.62 m/s^2), 9.81 only when left out (the design procedure).
+TEST(openChannelHydraulics, gravityIsHonoured)
+{
+    const double g = 1.62, Rh = 1.516, S0 = 0.01, H = 2, a = 1;
+    EXPECT_NEAR(vstar(Rh, S0, g), std::sqrt(1.62 * Rh * S0), 1e-15);
+    EXPECT_NEAR(vstar(Rh, S0, g) / vstar(Rh, S0), std::sqrt(1.62 / 9.81), 1e-15);
+    EXPECT_NEAR(froude(6.6, Rh, g), 6.6 / std::sqrt(1.62 * Rh), 1e-15);
+    EXPECT_NEAR(shearStress(0, H, S0, g), 1.62 * H * S0, 1e-15);
+    EXPECT_NEAR(nut(0.3, H, S0, a, g), 1.62 * S0 / a * (H - 0.3) * 0.3, 1e-15);
+    EXPECT_NEAR(diffusionTime(H, S0, a, g), 4 * a / (1.62 * S0), 1e-12);
+    // Strickler's n = ks^{1/6}/(8.1 sqrt g) and the log form, both ways.
+    EXPECT_NEAR(ksFromNStrickler(0.02, g), std::pow(8.1 * std::sqrt(1.62) * 0.02, 6), 1e-15);
+    EXPECT_NEAR(nFromKsStrickler(ksFromNStrickler(0.02, g), g), 0.02, 1e-15);
+    const double k = ksFromNLogLaw(0.02, Rh, g);
+    EXPECT_NEAR(k, 11 * Rh * std::exp(-kappa * std::pow(Rh, 1.0 / 6.0) / (0.02 * std::sqrt(1.62))), 1e-15);
+    EXPECT_NEAR(nFromKs(RoughnessLaw::logLaw, k, Rh, g), 0.02, 1e-12);
+    // Manning's V (no g) is the log law's mean velocity with that g's v* and ks (Eq. 13).
+    EXPECT_NEAR(manningVelocity(Rh, S0, 0.02), logLawMeanVelocity(vstar(Rh, S0, g), Rh, k), 1e-10);
+}
+
 TEST(openChannelHydraulics, CalphaLaw)
 {
     const CalphaLaw paper;

@@ -2,6 +2,7 @@
 // a lattice of depth H carrying the log law u = a ln(z/ks) + b must give back
 // H, q, V, the fitted a and b, and n from Manning (Eq. 11).
 #include "OpenChannelAnalysis.H"
+#include "de.H"
 #include "ks.H"
 #include "manning.H"
 
@@ -79,4 +80,36 @@ TEST(OpenChannelAnalysis, logLawDeviationSeesAWrongProfile)
     const OpenChannelResult r = analyseOpenChannel(channel(2, 0.6, 0.02, 0, 3, 0.017), in);
     EXPECT_NEAR(r.a, 0, 1e-5);
     EXPECT_GT(r.logLawRmsDeviation, 0.05);
+}
+
+// The analysis takes g from the case: at the Moon's g every formula with a g in
+// it (Eqs. 10, 14, 15, 21, Fr) scales with it; Manning's n (Eq. 11) has none.
+TEST(OpenChannelAnalysis, usesTheCasesGravity)
+{
+    OpenChannelInputs in;
+    in.length = 2;
+    in.dx = 0.02;
+    in.S0 = 0.01;
+    in.Crough = 0.01;
+    const ParticleSet f = channel(2, 0.6, 0.02, 0.6, 2.0, 0.017);
+    const OpenChannelResult earth = analyseOpenChannel(f, in);
+    in.g = 1.62;
+    const OpenChannelResult moon = analyseOpenChannel(f, in);
+    EXPECT_NEAR(moon.vstar, std::sqrt(1.62 * moon.Rh * in.S0), 1e-12);
+    EXPECT_NEAR(moon.vstar / earth.vstar, std::sqrt(1.62 / 9.81), 1e-12);
+    EXPECT_NEAR(moon.Fr, moon.V / std::sqrt(1.62 * moon.H), 1e-12);
+    EXPECT_EQ(moon.n, earth.n);
+    EXPECT_NEAR(moon.ks, openChannel::ksFromNStrickler(moon.n, 1.62), 1e-12);
+    EXPECT_NEAR(moon.ks, std::pow(8.1 * std::sqrt(1.62) * moon.n, 6), 1e-12);
+    ASSERT_EQ(moon.profile.size(), earth.profile.size());
+    for (std::size_t k = 0; k < moon.profile.size(); ++k)
+    {
+        EXPECT_NEAR(moon.profile[k].nut, earth.profile[k].nut * 1.62 / 9.81, 1e-12);
+        EXPECT_NEAR(moon.profile[k].nutParabola, 1.62 * in.S0 / moon.a * (moon.H - moon.profile[k].z) * moon.profile[k].z,
+                    1e-12);
+    }
+    // Eq. 23's d_e with that g (and the ks it gives).
+    ASSERT_GT(moon.Ce, 0);
+    EXPECT_NEAR(moon.Ce * in.dx,
+                openChannel::effectiveDistanceFromCrough(in.Crough, moon.a, moon.b, moon.ks, in.S0, moon.H, 1.62), 1e-12);
 }

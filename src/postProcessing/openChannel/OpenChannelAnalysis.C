@@ -1,9 +1,16 @@
 #include "OpenChannelAnalysis.H"
 
+#include "Calpha.H"
+#include "ChannelMeans.H"
+#include "Ce.H"
+#include "Da.H"
 #include "de.H"
+#include "hydraulicRadius.H"
 #include "ks.H"
+#include "logLaw.H"
 #include "manning.H"
-#include "openChannelConstants.H"
+#include "nut.H"
+#include "vstar.H"
 #include "SummaryText.H"
 
 #include "dictionary/Dictionary.H"
@@ -38,75 +45,63 @@ void fitLogLaw(const std::vector<ProfilePoint>& p, double zMin, double zMax, dou
     a = x(0);
     c = x(1);
 }
-} // namespace
-
-OpenChannelResult analyseOpenChannel(const ParticleSet& fluid, const OpenChannelInputs& in)
+//- The first particle layer's height: the median of the lowest N dx / H
+//  particles (one layer's worth), robust to a few particles pushed below it.
+double firstLayerHeight(const ParticleSet& fluid, double dx, double H)
 {
-    OpenChannelResult r;
-    const double area = in.length * in.width;
-    double volume = 0, flux = 0;
-    for (std::size_t i = 0; i < fluid.size(); ++i)
-    {
-        const double V = double(fluid.mass[i]) / double(fluid.rho[i]);
-        volume += V;
-        flux += V * double(fluid.U[i].x);
-    }
-    r.H = volume / area;
-    r.q = flux / area;
-    r.V = r.H > 0 ? r.q / r.H : 0;
-    // 2-D: unit width of a wide channel, Rh = H; 3-D rectangular: B H/(B + 2H) (Eq. 10)
-    r.Rh = in.rectangular ? in.width * r.H / (in.width + 2 * r.H) : r.H;
-    const double g = in.g;
-    r.vstar = std::sqrt(g * r.Rh * in.S0);
-    r.n = r.V > 0 ? openChannel::manningN(r.Rh, in.S0, r.V) : 0;
-    r.ks = r.n > 0 ? openChannel::ksFromNStrickler(r.n) : 0;
-    r.Da = in.dx / r.H;
-    r.alpha = in.alpha;
-    r.Crough = in.Crough;
-    r.CalphaDaDesign = (in.CalphaSlope * in.alpha + in.CalphaIntercept) * r.Da;
-    r.Fr = r.V / std::sqrt(g * r.H);
-
-    // Profile in layers of dx above the bed (volume-weighted means). The layers
-    // are centred on the lowest particle's height and every dx above it: the
-    // particles sit in layers dx apart, so edges through the layers (at
-    // multiples of dx when the first layer is r0 = dx above the bed) would split
-    // each layer between two bins.
-    // The first layer's height: the median of the lowest N dx / H particles (one
-    // layer's worth), robust to a few particles pushed below it.
     std::vector<double> zs;
     zs.reserve(fluid.size());
     for (const auto& x : fluid.x) zs.push_back(x.z);
     const std::size_t perLayer = std::clamp<std::size_t>(
-        std::size_t(std::lround(double(zs.size()) * in.dx / std::max(r.H, in.dx))), 1, std::max<std::size_t>(zs.size(), 1));
+        std::size_t(std::lround(double(zs.size()) * dx / std::max(H, dx))), 1, std::max<std::size_t>(zs.size(), 1));
     std::nth_element(zs.begin(), zs.begin() + std::ptrdiff_t(perLayer - 1), zs.end());
     std::sort(zs.begin(), zs.begin() + std::ptrdiff_t(perLayer));
-    const double zFirst = zs.empty() ? 0.0 : zs[(perLayer - 1) / 2];
-    const double zEdge = std::max(0.0, zFirst - 0.5 * in.dx);
-    const int layers = std::max(1, int(std::ceil(r.H / in.dx)) + 1);
+    return zs.empty() ? 0.0 : zs[(perLayer - 1) / 2];
+}
+
+//- u(z) in layers of dx above the bed (volume-weighted means). The layers are
+//  centred on the first layer's height and every dx above it: the particles sit
+//  in layers dx apart, so edges through the layers (at multiples of dx when the
+//  first layer is r0 = dx above the bed) would split each layer between two bins.
+std::vector<ProfilePoint> layerProfile(const ParticleSet& fluid, double dx, double H, double zFirst)
+{
+    const double zEdge = std::max(0.0, zFirst - 0.5 * dx);
+    const int layers = std::max(1, int(std::ceil(H / dx)) + 1);
     std::vector<double> vol(layers, 0), mom(layers, 0), zsum(layers, 0);
     for (std::size_t i = 0; i < fluid.size(); ++i)
     {
-        const int k = std::max(0, int(std::floor((fluid.x[i].z - zEdge) / in.dx)));
+        const int k = std::max(0, int(std::floor((fluid.x[i].z - zEdge) / dx)));
         if (k >= layers) continue;
         const double V = double(fluid.mass[i]) / double(fluid.rho[i]);
         vol[k] += V;
         mom[k] += V * double(fluid.U[i].x);
         zsum[k] += V * fluid.x[i].z;
     }
+    std::vector<ProfilePoint> profile;
     for (int k = 0; k < layers; ++k)
-        if (vol[k] > 0) r.profile.push_back({zsum[k] / vol[k], mom[k] / vol[k], 0, 0, 0, 0});
-    // nu_t from the shear stress tau/rho = g S0 (H - z) (Eq. 14) and du/dz (Eq. 20)
-    for (std::size_t k = 0; k < r.profile.size(); ++k)
-    {
-        const std::size_t lo = k == 0 ? 0 : k - 1, hi = std::min(k + 1, r.profile.size() - 1);
-        const double dz = r.profile[hi].z - r.profile[lo].z;
-        const double dudz = dz > 0 ? (r.profile[hi].u - r.profile[lo].u) / dz : 0;
-        r.profile[k].nut = std::abs(dudz) > 1e-12 ? g * in.S0 * (r.H - r.profile[k].z) / dudz : 0;
-    }
+        if (vol[k] > 0) profile.push_back({zsum[k] / vol[k], mom[k] / vol[k], 0, 0, 0, 0});
+    return profile;
+}
 
-    // The fit and the log-law deviation leave out the first layer (the friction
-    // layer, within r0 of the bed, where Eq. 9 acts: not log-law flow) whatever Da:
-    // from max(fitFrom H, first layer + dx/2) to fitTo H.
+//- nu_t from the shear stress tau/rho = g S0 (H - z) (Eq. 14) and du/dz (Eq. 20).
+void addEddyViscosity(std::vector<ProfilePoint>& profile, double H, double S0, double g)
+{
+    for (std::size_t k = 0; k < profile.size(); ++k)
+    {
+        const std::size_t lo = k == 0 ? 0 : k - 1, hi = std::min(k + 1, profile.size() - 1);
+        const double dz = profile[hi].z - profile[lo].z;
+        const double dudz = dz > 0 ? (profile[hi].u - profile[lo].u) / dz : 0;
+        profile[k].nut = std::abs(dudz) > 1e-12 ? openChannel::shearStress(profile[k].z, H, S0, g) / dudz : 0;
+    }
+}
+
+//- The log-law fit of the profile (Eq. 19), the measured Calpha Da (Eq. 28),
+//  and each layer's fit, log law (Eq. 12) and parabolic nu_t (Eq. 21) with the
+//  RMS deviation from the log law. The fit and the deviation leave out the
+//  first layer (the friction layer, within r0 of the bed, where Eq. 9 acts: not
+//  log-law flow) whatever Da: from max(fitFrom H, first layer + dx/2) to fitTo H.
+void fitProfile(OpenChannelResult& r, const OpenChannelInputs& in, double zFirst)
+{
     const double zFitFrom = std::max(in.fitFrom * r.H, zFirst + 0.5 * in.dx);
     r.zFitFrom = zFitFrom;
     double c = 0;
@@ -122,8 +117,8 @@ OpenChannelResult analyseOpenChannel(const ParticleSet& fluid, const OpenChannel
     for (auto& p : r.profile)
     {
         p.uFit = p.z > 0 ? r.a * std::log(p.z) + c : 0;
-        p.uLogLaw = (p.z > 0 && r.ks > 0) ? r.vstar * (std::log(p.z / r.ks) / openChannel::kappa + 8.5) : 0;   // Eq. 12
-        p.nutParabola = r.a > 0 ? g * in.S0 / r.a * (r.H - p.z) * p.z : 0;                                  // Eq. 21
+        p.uLogLaw = (p.z > 0 && r.ks > 0) ? openChannel::logLawVelocity(p.z, r.vstar, r.ks) : 0;
+        p.nutParabola = r.a > 0 ? openChannel::nut(p.z, r.H, in.S0, r.a, in.g) : 0;
         if (p.z >= zFitFrom && p.z <= in.fitTo * r.H && r.V > 0)
         {
             dev2 += (p.u - p.uLogLaw) * (p.u - p.uLogLaw) / (r.V * r.V);
@@ -131,57 +126,91 @@ OpenChannelResult analyseOpenChannel(const ParticleSet& fluid, const OpenChannel
         }
     }
     r.logLawRmsDeviation = nDev ? std::sqrt(dev2 / nDev) : 0;
+}
 
-    if (in.Crough > 0 && r.a > 0 && r.ks > 0)
+//- Ce = d_e/dx from Eq. 23 with the bed's C_rough; 0 where Eq. 23 has no
+//  solution for this profile (or there is no friction bed or fit).
+double measuredCe(const OpenChannelResult& r, const OpenChannelInputs& in)
+{
+    if (!(in.Crough > 0 && r.a > 0 && r.ks > 0)) return 0;
+    try
     {
-        try
-        {
-            const double de = openChannel::effectiveDistanceFromCrough(in.Crough, r.a, r.b, r.ks, in.S0, r.H);
-            r.Ce = de / in.dx;
-        }
-        catch (const std::exception&)
-        {
-            r.Ce = 0;   // no solution of Eq. 23 for this profile: reported as 0
-        }
+        const double de = openChannel::effectiveDistanceFromCrough(in.Crough, r.a, r.b, r.ks, in.S0, r.H, in.g);
+        return openChannel::CeFromDe(de, in.dx);
     }
+    catch (const std::exception&)
+    {
+        return 0;
+    }
+}
 
-    // Sections along x
-    if (in.sectionSpacing > 0 && in.length > 0)
+//- Slices [x, x + sectionSpacing) along x: H(x), q(x), U, rho, momentum.
+std::vector<ChannelSection> sectionsAlongX(const ParticleSet& fluid, const OpenChannelInputs& in)
+{
+    std::vector<ChannelSection> sections;
+    if (!(in.sectionSpacing > 0 && in.length > 0)) return sections;
+    const int n = std::max(1, int(std::floor(in.length / in.sectionSpacing + 1e-9)));
+    std::vector<double> sv(n, 0), sq(n, 0), sm(n, 0), smass(n, 0);
+    double x0 = 1e300;
+    for (const auto& x : fluid.x) x0 = std::min(x0, x.x);
+    x0 = std::floor(x0 / in.sectionSpacing) * in.sectionSpacing;
+    for (std::size_t i = 0; i < fluid.size(); ++i)
     {
-        const int n = std::max(1, int(std::floor(in.length / in.sectionSpacing + 1e-9)));
-        std::vector<double> sv(n, 0), sq(n, 0), sm(n, 0), smass(n, 0);
-        double x0 = 1e300;
-        for (const auto& x : fluid.x) x0 = std::min(x0, x.x);
-        x0 = std::floor(x0 / in.sectionSpacing) * in.sectionSpacing;
-        for (std::size_t i = 0; i < fluid.size(); ++i)
-        {
-            const int k = int(std::floor((fluid.x[i].x - x0) / in.sectionSpacing));
-            if (k < 0 || k >= n) continue;
-            const double V = double(fluid.mass[i]) / double(fluid.rho[i]);
-            sv[k] += V;
-            sq[k] += V * double(fluid.U[i].x);
-            sm[k] += double(fluid.mass[i]) * double(fluid.U[i].x);
-            smass[k] += double(fluid.mass[i]);
-        }
-        const double sectionArea = in.sectionSpacing * in.width;
-        for (int k = 0; k < n; ++k)
-        {
-            ChannelSection s;
-            s.x = x0 + (k + 0.5) * in.sectionSpacing;
-            s.H = sv[k] / sectionArea;
-            s.q = sq[k] / sectionArea;
-            s.U = sv[k] > 0 ? sq[k] / sv[k] : 0;
-            s.rho = sv[k] > 0 ? smass[k] / sv[k] : 0;
-            s.momentum = sm[k] / sectionArea;
-            r.sections.push_back(s);
-        }
+        const int k = int(std::floor((fluid.x[i].x - x0) / in.sectionSpacing));
+        if (k < 0 || k >= n) continue;
+        const double V = double(fluid.mass[i]) / double(fluid.rho[i]);
+        sv[k] += V;
+        sq[k] += V * double(fluid.U[i].x);
+        sm[k] += double(fluid.mass[i]) * double(fluid.U[i].x);
+        smass[k] += double(fluid.mass[i]);
     }
+    const double sectionArea = in.sectionSpacing * in.width;
+    for (int k = 0; k < n; ++k)
+    {
+        ChannelSection s;
+        s.x = x0 + (k + 0.5) * in.sectionSpacing;
+        s.H = sv[k] / sectionArea;
+        s.q = sq[k] / sectionArea;
+        s.U = sv[k] > 0 ? sq[k] / sv[k] : 0;
+        s.rho = sv[k] > 0 ? smass[k] / sv[k] : 0;
+        s.momentum = sm[k] / sectionArea;
+        sections.push_back(s);
+    }
+    return sections;
+}
+} // namespace
+
+OpenChannelResult analyseOpenChannel(const ParticleSet& fluid, const OpenChannelInputs& in)
+{
+    using namespace openChannel;
+    OpenChannelResult r;
+    const ChannelMeans means = channelMeans(fluid, in.length, in.width);
+    r.H = means.H;
+    r.q = means.q;
+    r.V = means.V;
+    // 2-D: unit width of a wide channel, Rh = H; 3-D rectangular: B H/(B + 2H) (Eq. 10)
+    r.Rh = hydraulicRadius(in.rectangular ? Section::rectangular(in.width) : Section::wideChannel(), r.H);
+    r.vstar = vstar(r.Rh, in.S0, in.g);
+    r.n = r.V > 0 ? manningN(r.Rh, in.S0, r.V) : 0;
+    r.ks = r.n > 0 ? ksFromNStrickler(r.n, in.g) : 0;
+    r.Da = Da(in.dx, r.H);
+    r.alpha = in.alpha;
+    r.Crough = in.Crough;
+    r.CalphaDaDesign = Calpha(CalphaLaw{in.CalphaSlope, in.CalphaIntercept}, in.alpha) * r.Da;
+    r.Fr = froude(r.V, r.H, in.g);
+
+    const double zFirst = firstLayerHeight(fluid, in.dx, r.H);
+    r.profile = layerProfile(fluid, in.dx, r.H, zFirst);
+    addEddyViscosity(r.profile, r.H, in.S0, in.g);
+    fitProfile(r, in, zFirst);
+    r.Ce = measuredCe(r, in);
+    r.sections = sectionsAlongX(fluid, in);
     return r;
 }
 
-std::string openChannelSummaryText(const OpenChannelResult& r, const std::string& timeName)
+std::string openChannelSummaryText(const OpenChannelResult& r, const std::string& timeName, const std::string& function)
 {
-    SummaryText summary("openChannel", timeName);
+    SummaryText summary(function, timeName);
     const auto put = [&](const char* k, double v, const char* c) { summary.put(k, v, c); };
     put("H", r.H, "depth: fluid volume / (L B) (m)");
     put("V", r.V, "mean velocity q/H (m/s)");

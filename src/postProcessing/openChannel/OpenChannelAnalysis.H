@@ -1,5 +1,5 @@
-// postProcess -func openChannel: the hydraulics of a simulated channel from one
-// time's particles (doc/physics.md §7.3, the paper's §5 post-processing).
+// The openChannel function object (OpenChannelFunction.H): the hydraulics of a
+// simulated channel from one time's particles (doc/physics.md §7.3, the paper's §5 post-processing).
 //
 // Bed at z = 0, flow along +x (gravity tilted by the slope for periodic channels).
 //   whole domain  H = sum V_i / (L B), q = sum V_i u_i / (L B), V = q/H   (V_i = m_i/rho_i)
@@ -13,6 +13,7 @@
 #pragma once
 
 #include "ParticleSet.H"
+#include "openChannelConstants.H"
 
 #include <string>
 #include <vector>
@@ -26,7 +27,7 @@ struct OpenChannelInputs
     bool rectangular = false; //!< 3-D channel with side walls: Rh = B H/(B + 2H)
     double dx = 0;
     double S0 = 0;            //!< bed slope tan(theta)
-    double g = 9.81;          //!< |g|
+    double g = openChannel::gravity;   //!< |g| of the case (constant/g): every g of the formulas
     double alpha = 0.01;      //!< artificial viscosity (for Calpha Da)
     double CalphaSlope = 550, CalphaIntercept = 2.5;   //!< Eq. 29
     double Crough = 0;        //!< the bed's C_rough (0: no Ce)
@@ -63,5 +64,7 @@ struct OpenChannelResult
 OpenChannelResult analyseOpenChannel(const ParticleSet& fluid, const OpenChannelInputs& in);
 
 //- summary.dat: an OpenFOAM dictionary with H V q vstar n ks a b Ce Da CalphaDa Fr ...
-std::string openChannelSummaryText(const OpenChannelResult& r, const std::string& timeName);
+//  function: the function object's name (its folder under postProcessing/).
+std::string openChannelSummaryText(const OpenChannelResult& r, const std::string& timeName,
+                                   const std::string& function = "openChannel");
 } // namespace sphFoam
