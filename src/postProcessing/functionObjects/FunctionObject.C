@@ -1,22 +1,49 @@
 #include "FunctionObject.H"
 
-#include "SteadyState.H"
+#include "FunctionObjectTypes.H"
+
+#include "Time/TimeName.H"
 #include "dictionary/Dictionary.H"
 
 namespace sphFoam
 {
-const std::vector<std::string>& FunctionObject::types()
+void FunctionObject::sample(double t, const ParticleSet& fluid) { sample(t, sphFoam::timeName(t), fluid); }
+
+void FunctionObject::sample(double t, const std::string& timeName, const ParticleSet& fluid)
 {
-    static const std::vector<std::string> t{"steadyState"};
-    return t;
+    timeName_ = timeName;
+    execute(t, fluid);
+    // Next sample on the interval's grid (multiples of interval), after t.
+    if (interval_ > 0) nextSample_ = (std::floor(t / interval_ + 1e-9) + 1) * interval_;
+}
+
+double FunctionObject::readInterval(const Dictionary& dict, const FunctionObjectContext& context)
+{
+    const auto positive = [](double v) { return v > 0; };
+    if (context.postProcess && !dict.found("interval")) return 0;
+    return dict.getCheck<double>("interval", positive, "a positive time (s) between samples");
+}
+
+void FunctionObject::requireSerial(const Dictionary& dict, const FunctionObjectContext& context)
+{
+    if (context.sumOverRanks)
+        dict.fatal("type", dict.get<std::string>("type") + " needs the whole fluid on one process: not yet in a "
+                           "parallel run (run postProcess -func " + dict.get<std::string>("type")
+                           + " after reconstructPar)");
+}
+
+std::vector<std::string> FunctionObject::types()
+{
+    std::vector<std::string> names;
+    for (const auto& t : functionObjectTypes()) names.push_back(t.name);
+    return names;
 }
 
 std::unique_ptr<FunctionObject> FunctionObject::New(const std::string& name, const Dictionary& dict,
                                                     const FunctionObjectContext& context)
 {
-    const std::string type = dict.getWord("type", types());
-    if (type == "steadyState") return std::make_unique<SteadyState>(name, dict, context);
-    dict.fatal("type", "unknown function object type '" + type + "'");
+    // getWord names the valid types when the type is unknown.
+    return findFunctionObjectType(dict.getWord("type", types()))->make(name, dict, context);
 }
 
 std::vector<std::unique_ptr<FunctionObject>> readFunctionObjects(const Dictionary& controlDict,

@@ -1,8 +1,12 @@
-// Run-time function objects of system/controlDict `functions { name { type ...; } }`,
-// OpenFOAM-style: each samples the fluid at its own interval of simulated time,
-// writes a table under postProcessing/<name>/<startTime>/, and may ask the run
-// to stop (the steady-state monitor). Selected by `type` from a table of names;
-// an unknown type lists the valid ones. sphFoam -noFunctionObjects skips them.
+// Function objects of system/controlDict `functions { name { type ...; } }`,
+// OpenFOAM-style, and of `postProcess -func NAME`: the same classes sample the
+// fluid during a run (each at its own interval of simulated time) and over a
+// case's time folders afterwards (every selected time). Each writes under
+// postProcessing/<name>/<time>/; one may ask the run to stop (the steady-state
+// monitor); one that summarises over the sampled times (a time average, a
+// front's error) writes its summary in end(). Selected by `type` from the table
+// of FunctionObjectTypes.H; an unknown type lists the valid ones.
+// sphFoam -noFunctionObjects skips them.
 #pragma once
 
 #include "ParticleSet.H"
@@ -33,6 +37,9 @@ struct FunctionObjectContext
     //  tables (rank 0, into the case's own postProcessing/). Empty: serial.
     std::function<double(double)> sumOverRanks;
     bool writesTables = true;
+    //- postProcess over time folders, not a run: `interval` may be left out
+    //  (every selected time is sampled) and end() follows the last time.
+    bool postProcess = false;
 };
 
 class FunctionObject
@@ -42,15 +49,16 @@ public:
     virtual ~FunctionObject() = default;
 
     const std::string& name() const { return name_; }
-    //- Is a sample due at time t (every `interval` of simulated time)?
+    //- Is a sample due at time t (every `interval` of simulated time; always
+    //  with interval 0)?
     bool due(double t) const { return t >= nextSample_ - 1e-12; }
-    //- Sample the fluid at time t.
-    void sample(double t, const ParticleSet& fluid)
-    {
-        execute(t, fluid);
-        // Next sample on the interval's grid (multiples of interval), after t.
-        nextSample_ = (std::floor(t / interval_ + 1e-9) + 1) * interval_;
-    }
+    //- Sample the fluid at time t; per-time output goes under the time's
+    //  folder name (timeName(t) when not given).
+    void sample(double t, const ParticleSet& fluid);
+    void sample(double t, const std::string& timeName, const ParticleSet& fluid);
+    //- After the last sample (postProcess: the last selected time; a run: its
+    //  end): a function that summarises over the sampled times writes it here.
+    virtual void end() {}
     //- True when the run should end now (written like stopAt writeNow).
     virtual bool stopRequested() const { return false; }
     //- One line for the log when it asks to stop.
@@ -59,17 +67,27 @@ public:
     //- By type name (dict's `type`); FatalIOError naming the valid types.
     static std::unique_ptr<FunctionObject> New(const std::string& name, const Dictionary& dict,
                                                const FunctionObjectContext& context);
-    static const std::vector<std::string>& types();
+    static std::vector<std::string> types();
 
 protected:
     virtual void execute(double t, const ParticleSet& fluid) = 0;
-    //- Simulated time between samples.
+    //- Simulated time between samples (0: every time offered).
     double interval() const { return interval_; }
+    //- The folder name of the time being sampled (in execute).
+    const std::string& timeName() const { return timeName_; }
+    //- dict's `interval`: required (positive) in a run; in postProcess optional,
+    //  0 (every selected time) when left out.
+    static double readInterval(const Dictionary& dict, const FunctionObjectContext& context);
+    //- FatalIOError at dict's `type` for the functions that need the whole
+    //  fluid on one process (not yet in parallel runs: run postProcess after
+    //  reconstructPar).
+    static void requireSerial(const Dictionary& dict, const FunctionObjectContext& context);
 
 private:
     std::string name_;
     double interval_;
     double nextSample_ = -1e300;
+    std::string timeName_;
 };
 
 //- All the function objects of a controlDict.

@@ -9,8 +9,24 @@
 
 namespace sphFoam
 {
+FunctionObjectType SteadyState::typeInfo()
+{
+    using Kind = FunctionObjectOption::Kind;
+    return {"steadyState",
+            "discharge and depth of a periodic channel; stops a run once both drift less than tolerance over window",
+            {{"interval", "s", "simulated time between samples (required in a run)", Kind::scalar},
+             {"window", "s", "the time window compared", Kind::scalar},
+             {"tolerance", "fraction", "largest relative change counted as steady", Kind::scalar},
+             {"minTime", "s", "no stop before this time (default 0)", Kind::scalar},
+             {"measure", "drift|range", "drift of the mean across the window's halves (default), or max - min",
+              Kind::text},
+             {"width", "m", "the channel's width (3-D)", Kind::scalar}},
+            false,
+            makerOf<SteadyState>()};
+}
+
 SteadyState::SteadyState(const std::string& name, const Dictionary& dict, const FunctionObjectContext& c)
-    : FunctionObject(name, dict.getCheck<double>("interval", [](double v) { return v > 0; }, "a positive time (s)")),
+    : FunctionObject(name, readInterval(dict, c)),
       window_(dict.getCheck<double>("window", [](double v) { return v > 0; }, "a positive time window (s)")),
       tolerance_(dict.getCheck<double>("tolerance", [](double v) { return v > 0; }, "a positive relative change")),
       minTime_(dict.getOrDefault<double>("minTime", 0.0)),

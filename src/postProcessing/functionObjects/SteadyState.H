@@ -9,7 +9,7 @@
 //   steady { type steadyState; interval 0.5; window 10; tolerance 0.005; minTime 0; measure drift; }
 #pragma once
 
-#include "FunctionObject.H"
+#include "FunctionObjectTypes.H"
 
 #include "postProcessing/TableFile.H"
 
@@ -22,6 +22,7 @@ class SteadyState final : public FunctionObject
 {
 public:
     SteadyState(const std::string& name, const Dictionary& dict, const FunctionObjectContext& context);
+    static FunctionObjectType typeInfo();
     bool stopRequested() const override { return converged_; }
     std::string reason() const override { return reason_; }
 

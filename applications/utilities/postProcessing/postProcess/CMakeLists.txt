@@ -1,2 +1,2 @@
-sphfoam_application(postProcess postProcess.C openChannelFunction.C damBreakFrontFunction.C hydrostaticPressureFunction.C)
+sphfoam_application(postProcess postProcess.C)
 target_link_libraries(postProcess PRIVATE sphFoamCase sphFoamPostProcessing)

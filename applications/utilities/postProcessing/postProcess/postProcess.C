@@ -1,61 +1,97 @@
-// postProcess: post-processing of a case's time folders, OpenFOAM-style.
-//   postProcess -func openChannel [-time RANGES | -latestTime] [-average]
-//   postProcess -func damBreakFront [-columnWidth a] [-reference FILE] [-range 'Tmin Tmax']
-//   postProcess -func hydrostaticPressure [-time RANGES] [-margin m]
-// One file per function (postProcessFunctions.H); results go to
-// postProcessing/<function>/<time>/.
-#include "postProcessFunctions.H"
+// postProcess: run a function object over a case's time folders, OpenFOAM's
+// `postProcess -func` model: the same classes as system/controlDict's
+// `functions` at run time (src/postProcessing/functionObjects), each given the
+// fluid of every selected time, then end() for those that summarise over the
+// times. Results go to postProcessing/<function>/<time>/.
+//   postProcess -func NAME [-time RANGES | -latestTime] [-OPTION value ...]
+//   postProcess -func 'NAME(key=value, ...)'
+// -help lists the functions and their keywords.
+#include "FunctionCall.H"
+#include "FunctionObjectTypes.H"
 
+#include "Time/TimeName.H"
+#include "argList/ArgList.H"
+#include "case/ParticleFields.H"
+#include "case/SceneParameters.H"
 #include "error/error.H"
 #include "log/Banner.H"
 
-#include <functional>
-#include <map>
+#include <iostream>
 
-namespace sphFoam
+namespace
 {
-std::vector<TimeDirectory> postProcessFunctions::selectedTimes(const ArgList& args, const std::filesystem::path& caseDir)
+using namespace sphFoam;
+
+std::string synopsis()
 {
-    auto times = listTimeDirectories(caseDir);
+    std::string s = "Run a function object over time folders, as a run does with controlDict's functions:\n"
+                    "-func NAME, or -func 'NAME(key=value, ...)' with the keywords of its dictionary.\n"
+                    "Functions (keywords):";
+    for (const auto& t : functionObjectTypes())
+    {
+        s += "\n  " + t.name + ": " + t.description + "\n    ";
+        for (const auto& o : t.options)
+            s += (&o == &t.options.front() ? "" : ", ") + o.keyword + (o.argName.empty() ? "" : " <" + o.argName + ">");
+    }
+    return s;
+}
+
+//- -func, and the postProcess options each function has always had.
+void addOptions(ArgList& args)
+{
+    args.addOption("func", "name", "function to run: " + functionObjectTypeNames() + " (or 'name(key=value, ...)')");
+    for (const auto& t : functionObjectTypes())
+        for (const auto& o : t.options)
+        {
+            if (!o.commandLine) continue;
+            if (o.kind == FunctionObjectOption::Kind::switchOption) args.addBoolOption(o.keyword, t.name + ": " + o.help);
+            else args.addOption(o.keyword, o.argName, t.name + ": " + o.help);
+        }
+    args.addTimeOptions();
+}
+
+//- The time folders chosen by -time / -latestTime (else all, or the latest for
+//  a function that takes it by default); FatalError when none is left.
+std::vector<TimeDirectory> selectedTimes(const ArgList& args, const FunctionObjectType& type)
+{
+    auto times = listTimeDirectories(args.caseDir());
     if (args.found("time")) times = selectTimes(times, args.option("time"));
-    if (args.found("latestTime") && !times.empty()) times = {times.back()};
-    if (times.empty()) throw FatalError("postProcess: no time folder selected in " + caseDir.string());
+    const bool latest = args.found("latestTime") || (type.latestTimeByDefault && !args.found("time"));
+    if (latest && !times.empty()) times = {times.back()};
+    if (times.empty()) throw FatalError("postProcess: no time folder selected in " + args.caseDir().string());
     return times;
 }
-} // namespace sphFoam
+
+int run(const ArgList& args)
+{
+    const std::string names = functionObjectTypeNames();
+    if (!args.found("func")) throw FatalError("postProcess: give -func NAME, one of: " + names + " (try -help)");
+    const FunctionCall call = parseFunctionCall(args.option("func"));
+    const FunctionObjectType* type = findFunctionObjectType(call.name);
+    if (!type) throw FatalError("postProcess: unknown function '" + call.name + "': valid functions are: " + names);
+    const Dictionary dict = functionDictionary(*type, call, args);
+
+    const auto caseDir = args.caseDir();
+    const auto times = selectedTimes(args, *type);
+    const SceneParameters scene = SceneParameters::read(caseDir);
+    FunctionObjectContext context{caseDir, times.front().name, scene.dimension, scene.lower, scene.upper, scene.periodic};
+    context.postProcess = true;
+    context.writesTables = !args.dryRun();
+    const auto function = FunctionObject::New(type->name, dict, context);
+    if (args.dryRun())
+    {
+        std::cout << type->name << ": " << times.size() << " times, " << times.front().name << " to "
+                  << times.back().name << " (dry run)" << std::endl;
+        return 0;
+    }
+    for (const auto& t : times)
+        if (function->due(t.value)) function->sample(t.value, t.name, readParticles(caseDir, t.name, "fluid"));
+    function->end();
+    return 0;
+}
+} // namespace
 
 int main(int argc, char** argv)
 {
-    using namespace sphFoam;
-    static const std::map<std::string, std::function<int(const ArgList&)>> functions{
-        {"openChannel", postProcessFunctions::openChannel},
-        {"damBreakFront", postProcessFunctions::damBreakFront},
-        {"hydrostaticPressure", postProcessFunctions::hydrostaticPressure}};
-    std::string names;
-    for (const auto& [name, f] : functions) names += (names.empty() ? "" : ", ") + name;
-    return runApplication(argc, argv, "postProcess",
-        "Post-process time folders: -func openChannel (depth, discharge, profiles, log-law fit, Manning n), "
-        "damBreakFront (surge front against Martin & Moyce), hydrostaticPressure (still-water pressure error).",
-        [&](ArgList& args) {
-            args.addOption("func", "name", "function to run: " + names);
-            args.addBoolOption("average", "openChannel: analyse the selected times together (a time average: each "
-                                          "snapshot's particles weighted 1/K), written under the last time");
-            args.addOption("reach", "'x0 x1'", "openChannel: analyse the particles with x0 <= x < x1 (default: the "
-                                               "whole domain of a periodic channel; from a quarter of the way to the "
-                                               "outlet to 10 % before it for an inlet/outlet channel)");
-            args.addOption("columnWidth", "a", "damBreakFront: the column's width (m; default: the initial front + dx/2)");
-            args.addOption("reference", "file", "damBreakFront: T,Z reference CSV (default: etc/validation/martinMoyce1952.csv)");
-            args.addOption("range", "'Tmin Tmax'", "damBreakFront: compare the reference points with Tmin <= T <= Tmax "
-                                                   "(default '0.8 3')");
-            args.addOption("margin", "m", "hydrostaticPressure: compare particles this far from walls, bed and surface (default 5 dx)");
-            args.addTimeOptions();
-        },
-        [&](const ArgList& args) {
-            if (!args.found("func")) throw FatalError("postProcess: give -func NAME, one of: " + names + " (try -help)");
-            const std::string func = args.option("func");
-            const auto f = functions.find(func);
-            if (f == functions.end())
-                throw FatalError("postProcess: unknown function '" + func + "': valid functions are: " + names);
-            return f->second(args);
-        });
+    return sphFoam::runApplication(argc, argv, "postProcess", synopsis(), addOptions, run);
 }

@@ -1,0 +1,116 @@
+#include "DamBreakFrontFunction.H"
+
+#include "SummaryText.H"
+
+#include "Time/TimeName.H"
+#include "case/ParticleFields.H"
+#include "case/SceneParameters.H"
+#include "dictionary/Dictionary.H"
+#include "error/error.H"
+#include "postProcessing/TableFile.H"
+#include "util/AtomicFile.H"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace sphFoam
+{
+FunctionObjectType DamBreakFrontFunction::typeInfo()
+{
+    using Kind = FunctionObjectOption::Kind;
+    return {"damBreakFront",
+            "surge front of a dam break against Martin & Moyce (RMS raw and time-shifted)",
+            {{"columnWidth", "a", "the column's width (m; default: the initial front + dx/2)", Kind::scalar, true},
+             {"reference", "file", "T,Z reference CSV (default: etc/validation/martinMoyce1952.csv)", Kind::text, true},
+             {"range", "'Tmin Tmax'", "compare the reference points with Tmin <= T <= Tmax (default '0.8 3')",
+              Kind::scalarPair, true},
+             {"interval", "s", "simulated time between samples (required in a run)", Kind::scalar}},
+            false,
+            makerOf<DamBreakFrontFunction>()};
+}
+
+DamBreakFrontFunction::DamBreakFrontFunction(const std::string& name, const Dictionary& dict,
+                                             const FunctionObjectContext& c)
+    : FunctionObject(name, readInterval(dict, c)), caseDir_(c.caseDir), writes_(c.writesTables)
+{
+    requireSerial(dict, c);
+    const SceneParameters scene = SceneParameters::read(c.caseDir);
+    g_ = std::sqrt(magSqr(scene.g));
+    referenceFile_ = dict.found("reference") ? std::filesystem::path(dict.get<std::string>("reference"))
+                                             : validation::defaultMartinMoyceFile();
+    reference_ = validation::readFrontCsv(referenceFile_);
+    if (dict.found("range"))
+    {
+        const auto r = dict.get<std::vector<double>>("range");
+        if (r.size() != 2 || !(r[0] >= 0) || !(r[1] > r[0]))
+            dict.fatalExpects("range", "two times (Tmin Tmax), Martin & Moyce's T = t sqrt(2g/a), with 0 <= Tmin < Tmax");
+        Tmin_ = r[0];
+        Tmax_ = r[1];
+    }
+
+    // The wall the column leans on: the walls' smallest x (the boundary is static).
+    const auto times = listTimeDirectories(c.caseDir);
+    if (times.empty()) throw FatalError("damBreakFront: " + c.caseDir.string() + " has no time folder");
+    const ParticleSet walls = readParticles(c.caseDir, times.front().name, "boundary");
+    if (walls.size() == 0) throw FatalError("damBreakFront: " + c.caseDir.string() + " has no wall particles");
+    xWall_ = std::min_element(walls.x.begin(), walls.x.end(), [](const dvec& p, const dvec& q) { return p.x < q.x; })->x;
+    if (dict.found("columnWidth"))
+        a_ = dict.getCheck<double>("columnWidth", [](double v) { return v > 0; }, "a positive length (m)");
+    else   // the initial column: its last particle layer's centre is dx/2 inside its face
+        a_ = frontOf(readParticles(c.caseDir, times.front().name, "fluid")) + 0.5 * scene.dx;
+}
+
+double DamBreakFrontFunction::frontOf(const ParticleSet& fluid) const
+{
+    double front = -1e300;
+    for (const auto& x : fluid.x) front = std::max(front, x.x);
+    return front - xWall_;
+}
+
+void DamBreakFrontFunction::execute(double t, const ParticleSet& fluid)
+{
+    if (front_.empty()) firstName_ = timeName();
+    const double x = frontOf(fluid);
+    front_.push_back({t * std::sqrt(2 * g_ / a_), x / a_});
+    rows_.push_back({t, x, front_.back().T, front_.back().Z});
+}
+
+void DamBreakFrontFunction::end()
+{
+    if (front_.empty()) return;
+    const validation::FrontError e = validation::surgeFrontError(front_, reference_, Tmin_, Tmax_);
+    write(e);
+    std::ostringstream os;
+    os << name() << ": wall at x = " << xWall_ << " m, column a = " << a_ << " m, reference "
+       << referenceFile_.string() << "\n\n" << std::setw(10) << "T" << std::setw(10) << "Z" << "\n";
+    for (const auto& p : front_) os << std::setprecision(4) << std::setw(10) << p.T << std::setw(10) << p.Z << "\n";
+    os << "\nfront RMS against the reference (" << e.points << " points, T " << Tmin_ << "-" << Tmax_ << "): raw "
+       << e.raw << ", shifted " << e.shifted << " at dT = " << e.shift;
+    std::cout << os.str() << std::endl;
+}
+
+void DamBreakFrontFunction::write(const validation::FrontError& e) const
+{
+    if (!writes_) return;
+    io::Table table;
+    table.comments = {"damBreakFront: surge front from the wall at x = " + formatScalar(xWall_, 8)
+                          + " m, column a = " + formatScalar(a_, 8) + " m",
+                      "T = t sqrt(2 g / a), Z = xFront / a (Martin & Moyce 1952)"};
+    table.columns = {"Time", "xFront", "T", "Z"};
+    table.rows = rows_;
+    io::writeTable(io::postProcessingFile(caseDir_, name(), firstName_, "front"), table);
+    SummaryText s(name(), firstName_);
+    s.put("a", a_, "column width (m): initial front + dx/2 unless -columnWidth");
+    s.put("rawRms", e.raw, "RMS of Z - Z_ref over the reference points at T " + formatScalar(Tmin_, 4) + "-"
+                               + formatScalar(Tmax_, 4));
+    s.put("shiftedRms", e.shifted, "the same after the best time shift");
+    s.put("shift", e.shift, "that shift dT (simulated T + dT against reference T)");
+    s.put("points", e.points, "reference points compared");
+    s.put("Tmin", Tmin_, "compared from this T");
+    s.put("Tmax", Tmax_, "to this T");
+    io::writeFileAtomic(io::postProcessingFile(caseDir_, name(), firstName_, "summary"), s.str());
+}
+} // namespace sphFoam

@@ -1,0 +1,165 @@
+#include "OpenChannelFunction.H"
+
+#include "case/SceneParameters.H"
+#include "dictionary/Dictionary.H"
+#include "error/error.H"
+#include "postProcessing/TableFile.H"
+#include "util/AtomicFile.H"
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace sphFoam
+{
+namespace
+{
+//- The channel as the analysis needs it: g, the slope from the tilted gravity,
+//  dx, alpha, the period and the bed's C_rough (the first friction patch).
+OpenChannelInputs channelInputs(const SceneParameters& s)
+{
+    OpenChannelInputs in;
+    in.dx = s.dx;
+    in.g = std::sqrt(magSqr(s.g));
+    if (!(s.g.z < 0)) throw FatalError("constant/g: the channel's bed must be the plane z = 0, gravity pointing down z");
+    in.S0 = s.g.x / -s.g.z;   // tan(theta) of the tilted gravity
+    if (!(in.S0 > 0))
+        throw FatalError("constant/g: no bed slope (g_x = " + std::to_string(s.g.x)
+                         + "): openChannel expects gravity tilted by the slope, flow along +x");
+    in.alpha = s.alpha;
+    in.length = s.upper.x - s.lower.x;
+    if (s.dimension == 3)
+    {
+        in.width = s.upper.y - s.lower.y;
+        in.rectangular = !s.periodic[1];
+    }
+    for (const auto& p : s.patches)
+        if (p.friction) { in.Crough = p.Crough; break; }
+    return in;
+}
+} // namespace
+
+FunctionObjectType OpenChannelFunction::typeInfo()
+{
+    using Kind = FunctionObjectOption::Kind;
+    return {"openChannel",
+            "depth, discharge, velocity and nu_t profiles, log-law fit, Manning n, ks and Ce of a channel",
+            {{"average", "", "analyse the sampled times together (a time average: each snapshot's particles "
+                             "weighted 1/K), written under the last time", Kind::switchOption, true},
+             {"reach", "'x0 x1'", "analyse the particles with x0 <= x < x1 (default: the whole domain of a periodic "
+                                  "channel; from a quarter of the way to the outlet to 10 % before it for an "
+                                  "inlet/outlet channel)", Kind::scalarPair, true},
+             {"interval", "s", "simulated time between samples (required in a run)", Kind::scalar}},
+            false,
+            makerOf<OpenChannelFunction>()};
+}
+
+OpenChannelFunction::OpenChannelFunction(const std::string& name, const Dictionary& dict,
+                                         const FunctionObjectContext& c)
+    : FunctionObject(name, readInterval(dict, c)), caseDir_(c.caseDir), writes_(c.writesTables),
+      average_(dict.getOrDefault<bool>("average", false))
+{
+    requireSerial(dict, c);
+    const SceneParameters scene = SceneParameters::read(c.caseDir);
+    inputs_ = channelInputs(scene);
+    if (dict.found("reach"))
+    {
+        const auto r = dict.get<std::vector<double>>("reach");
+        if (r.size() != 2 || !(r[1] > r[0])) dict.fatalExpects("reach", "two positions (x0 x1) in m with x0 < x1");
+        x0_ = r[0];
+        x1_ = r[1];
+        wholeDomain_ = false;
+    }
+    else if (scene.hasInlet && scene.hasOutlet)
+    {
+        const double L = scene.outlet.x - scene.inlet.x;
+        x0_ = scene.inlet.x + 0.25 * L;
+        x1_ = scene.outlet.x - 0.1 * L;
+        wholeDomain_ = false;
+    }
+    if (!wholeDomain_) inputs_.length = x1_ - x0_;
+}
+
+void OpenChannelFunction::printHeader() const
+{
+    std::cout << name() << ": S0 " << inputs_.S0 << ", dx " << inputs_.dx << ", alpha " << inputs_.alpha << ", L "
+              << inputs_.length << " m";
+    if (!wholeDomain_) std::cout << " (the reach x = " << x0_ << " to " << x1_ << " m)";
+    std::cout << ", C_rough " << inputs_.Crough << "\n\n"
+              << std::setw(10) << "Time" << std::setw(10) << "H" << std::setw(10) << "q" << std::setw(10) << "V"
+              << std::setw(10) << "n" << std::setw(10) << "a/v*" << std::setw(10) << "Ce" << std::setw(12)
+              << "logLawRms" << std::endl;
+}
+
+ParticleSet OpenChannelFunction::inReach(const ParticleSet& f) const
+{
+    ParticleSet out(f.name);
+    for (std::size_t i = 0; i < f.size(); ++i)
+        if (f.patch[i] == ParticleSet::fluidPatch && (wholeDomain_ || (f.x[i].x >= x0_ && f.x[i].x < x1_)))
+            out.push_back(f.particle(i));
+    return out;
+}
+
+void OpenChannelFunction::execute(double t, const ParticleSet& fluid)
+{
+    if (samples_++ == 0) printHeader();   // at the first sample: a dry run prints none
+    const ParticleSet f = inReach(fluid);
+    if (!average_)
+    {
+        const OpenChannelResult r = analyseOpenChannel(f, inputs_);
+        write(timeName(), r);
+        report(timeName(), r);
+        return;
+    }
+    // Pooled unweighted; end() divides the masses by K (it knows K then).
+    for (std::size_t i = 0; i < f.size(); ++i) pooled_.push_back(f.particle(i));
+    if (pooledTimes_++ == 0) { firstTime_ = t; firstName_ = timeName(); }
+    lastName_ = timeName();
+}
+
+void OpenChannelFunction::end()
+{
+    if (!average_ || pooledTimes_ == 0) return;
+    // Volume-weighted means are linear in the particles: the snapshots together,
+    // each particle's mass (so its volume) divided by K, give the time averages
+    // of H, q, u(z) and the sections; the fit is then made on the time-averaged
+    // profile.
+    const real w = real(1) / real(pooledTimes_);
+    for (auto& m : pooled_.mass) m = m * w;
+    OpenChannelResult r = analyseOpenChannel(pooled_, inputs_);
+    r.averagedFrom = firstTime_;
+    r.snapshots = pooledTimes_;
+    write(lastName_, r);
+    report(firstName_ + "-" + lastName_, r);
+}
+
+void OpenChannelFunction::write(const std::string& timeName, const OpenChannelResult& r) const
+{
+    if (!writes_) return;
+    io::writeFileAtomic(io::postProcessingFile(caseDir_, name(), timeName, "summary"),
+                        openChannelSummaryText(r, timeName, name()));
+    io::Table profile;
+    profile.comments = {"openChannel profile: layers of dx above the bed",
+                        "u: volume-weighted mean u_x; nut = g S0 (H - z)/(du/dz) (Eqs. 14, 20);",
+                        "nutParabola: Eq. 21; uFit: log-law fit (Eq. 19); uLogLaw: Eq. 12 with the measured vstar, ks"};
+    profile.columns = {"z", "u", "nut", "nutParabola", "uFit", "uLogLaw"};
+    for (const auto& p : r.profile) profile.rows.push_back({p.z, p.u, p.nut, p.nutParabola, p.uFit, p.uLogLaw});
+    io::writeTable(io::postProcessingFile(caseDir_, name(), timeName, "profile"), profile);
+    io::Table sections;
+    sections.comments = {"openChannel sections: slices along x"};
+    sections.columns = {"x", "H", "q", "U", "rho", "momentum"};
+    for (const auto& s : r.sections) sections.rows.push_back({s.x, s.H, s.q, s.U, s.rho, s.momentum});
+    io::writeTable(io::postProcessingFile(caseDir_, name(), timeName, "sections"), sections);
+}
+
+void OpenChannelFunction::report(const std::string& label, const OpenChannelResult& r) const
+{
+    // Formatted apart: a run's own log keeps std::cout's precision.
+    std::ostringstream os;
+    os << std::setw(10) << label << std::setprecision(4) << std::setw(10) << r.H << std::setw(10) << r.q
+       << std::setw(10) << r.V << std::setw(10) << r.n << std::setw(10) << r.aOverVstar << std::setw(10) << r.Ce
+       << std::setw(12) << r.logLawRmsDeviation;
+    std::cout << os.str() << std::endl;
+}
+} // namespace sphFoam
