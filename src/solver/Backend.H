@@ -1,9 +1,10 @@
 // What an integrator asks of a back end: evaluate the rates at the current
 // state, and apply one of the per-particle update rules (sph/integrators) to
-// every fluid particle. The CPU (OpenMP) and CUDA back ends implement it over
-// the same SPH_HD terms; they differ only in how they loop.
+// every fluid particle (update). The CPU (OpenMP) and CUDA back ends
+// implement it over the same SPH_HD terms; they differ only in how they loop.
 #pragma once
 
+#include "sph/integrators/UpdateStep.H"
 #include "sph/timeStep/TimeStepLimits.H"
 #include "OpenBoundaryRule.H"
 #include "primitives/Vec3.H"
@@ -39,13 +40,11 @@ public:
         unreportedPairs_ = 0;
         return p;
     }
-    //- y0 <- y.
-    virtual void saveState() = 0;
-    //- TVD-RK3 stage y <- (1 - c) y0 + c (y + dt F).
-    virtual void rk3Stage(double c, double dt) = 0;
-    virtual void symplecticPredict(double dt) = 0;
-    virtual void symplecticCorrect(double dt) = 0;
-    virtual void verletStep(double dt, bool euler) = 0;
+    //- One update of every fluid particle: the rule step names (save y0,
+    //  an RK3 stage, ...: sph/integrators/UpdateStep.H) with its dt and c,
+    //  then the periodic wrap. The back ends share its code
+    //  (backends/common/BackendUpdates.H); a decorator forwards it.
+    virtual void update(const UpdateStep& step) = 0;
 
     //- Multiply every fluid velocity (and the stored previous one) by factor:
     //  the damped start-up of SceneParameters::relaxation.

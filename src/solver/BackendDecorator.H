@@ -18,11 +18,11 @@ public:
     StepLimits evaluate() override { return local_->evaluate(); }
     void evaluateRates() override { local_->evaluateRates(); }
     unsigned long long takeUnreportedPairs() override { return local_->takeUnreportedPairs(); }
-    void saveState() override { local_->saveState(); }
-    void rk3Stage(double c, double dt) override { lastDt_ = dt; local_->rk3Stage(c, dt); }
-    void symplecticPredict(double dt) override { lastDt_ = dt; local_->symplecticPredict(dt); }
-    void symplecticCorrect(double dt) override { local_->symplecticCorrect(dt); }
-    void verletStep(double dt, bool euler) override { lastDt_ = dt; local_->verletStep(dt, euler); }
+    void update(const UpdateStep& step) override
+    {
+        if (step.advances()) lastDt_ = step.dt;
+        local_->update(step);
+    }
     void scaleVelocity(double factor) override { local_->scaleVelocity(factor); }
     void reorder() override { local_->reorder(); }
     void download(ParticleSet& fluid) override { local_->download(fluid); }

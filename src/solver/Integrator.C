@@ -14,25 +14,25 @@ std::unique_ptr<Integrator> Integrator::New(const std::string& name, int verletE
 
 StepLimits TvdRK3Integrator::advance(Backend& b, const ChooseDt& chooseDt, bool readLimits)
 {
-    b.saveState();
+    b.update(UpdateStep::save());
     StepLimits limits = firstEvaluation(b, readLimits);
     const double dt = chooseDt(limits);
-    b.rk3Stage(1.0, dt);
+    b.update(UpdateStep::rk3Stage(1.0, dt));
     b.evaluateRates();
-    b.rk3Stage(0.25, dt);
+    b.update(UpdateStep::rk3Stage(0.25, dt));
     b.evaluateRates();
-    b.rk3Stage(2.0 / 3.0, dt);
+    b.update(UpdateStep::rk3Stage(2.0 / 3.0, dt));
     return limits;
 }
 
 StepLimits SymplecticIntegrator::advance(Backend& b, const ChooseDt& chooseDt, bool readLimits)
 {
-    b.saveState();
+    b.update(UpdateStep::save());
     StepLimits limits = firstEvaluation(b, readLimits);
     const double dt = chooseDt(limits);
-    b.symplecticPredict(dt);
+    b.update(UpdateStep::symplecticPredict(dt));
     b.evaluateRates();
-    b.symplecticCorrect(dt);
+    b.update(UpdateStep::symplecticCorrect(dt));
     return limits;
 }
 
@@ -43,7 +43,7 @@ StepLimits VerletIntegrator::advance(Backend& b, const ChooseDt& chooseDt, bool 
     // Without a previous state (a run's first step, or a restart from a time
     // folder without Uprev/rhoPrev) an Euler step starts the sequence.
     const bool euler = !previous_ || (steps_ % eulerInterval_) == 0;
-    b.verletStep(dt, euler);
+    b.update(UpdateStep::verlet(dt, euler));
     ++steps_;
     previous_ = true;
     return limits;

@@ -71,7 +71,7 @@ unsigned long long OpenBoundaryBackend::takeUnreportedPairs()
     return p;
 }
 
-void OpenBoundaryBackend::verletStep(double dt, bool euler)
+void OpenBoundaryBackend::update(const UpdateStep& step)
 {
     // After a rebuild the particles that came in have no previous state (and
     // a new local back end none at all): an Euler step restarts the sequence,
@@ -79,8 +79,12 @@ void OpenBoundaryBackend::verletStep(double dt, bool euler)
     // dx of travel (about every 40 steps in the inflow channel), and after a
     // write (written()), so a restart, whose first step is an Euler step too
     // (no Uprev, rhoPrev written), steps as the run that went on.
-    lastDt_ = dt;
-    local_->verletStep(dt, euler || freshState_);
+    if (!step.isVerlet())
+    {
+        BackendDecorator::update(step);
+        return;
+    }
+    BackendDecorator::update(freshState_ ? UpdateStep::verlet(step.dt, true) : step);
     freshState_ = false;
 }
 

@@ -22,7 +22,7 @@
 // the buffer then still covers R + dx upstream of x_in, and no fluid particle
 // lies more than ~dx past x_out (the domain must reach R beyond it).
 // Verlet: the step after a rebuild is an Euler step (the previous velocity of a
-// particle that just came in is not known; see verletStep).
+// particle that just came in is not known; see update).
 #pragma once
 
 #include "BackendDecorator.H"
@@ -52,7 +52,8 @@ public:
 
     StepLimits evaluate() override;
     unsigned long long takeUnreportedPairs() override;
-    void verletStep(double dt, bool euler) override;
+    //- Verlet's step after a rebuild as an Euler step (see the .C).
+    void update(const UpdateStep& step) override;
     //- Rebuilds when due (see above), then the local back end's own beginStep
     //  (a parallel run's halo).
     void beginStep() override;

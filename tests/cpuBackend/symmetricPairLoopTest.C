@@ -164,8 +164,8 @@ void check(bool periodic, const std::string& diffusionName, const Diffusion&)
     // One Euler step moves particles by up to ~dx: the set is no longer in cell
     // order (sorted() is a permutation), and periodic ones cross the seams.
     backend.evaluate();
-    backend.saveState();
-    backend.verletStep(0.03, true);
+    backend.update(UpdateStep::save());
+    backend.update(UpdateStep::verlet(0.03, true));
     ParticleSet moved;
     backend.download(moved);
     CellList cl;

@@ -1,13 +1,13 @@
 // Time integrators through the same stepping code as the solver: the drivers of
-// solver/Integrator.H over a test back end whose update methods call the
-// per-particle rules of sph/integrators/ParticleUpdates.H exactly as the CPU
-// back end does, and whose evaluate() is an ODE with a known solution:
+// solver/Integrator.H over a test back end whose update() maps the step to the
+// per-particle rules of sph/integrators/ParticleUpdates.H (visitRule) as the
+// back ends do, and whose evaluate() is an ODE with a known solution:
 //   a = -omega^2 (x - c)   (a harmonic oscillator per particle, on each axis)
 //   drho/dt = -k rho
 // Orders measured at fixed dt over a fixed span: TVD-RK3 third, symplectic
 // second; Verlet converges.
 #include "solver/Integrator.H"
-#include "sph/integrators/ParticleUpdates.H"
+#include "sph/integrators/UpdateStep.H"
 
 #include <gtest/gtest.h>
 
@@ -72,29 +72,15 @@ public:
         return l;
     }
 
-    void saveState() override
+    //- The step's rule struct (visitRule, as the back ends use it) over
+    //  every particle; nothing here is periodic.
+    void update(const UpdateStep& step) override
     {
-        for (std::size_t i = 0; i < p_.size(); ++i) { x0_[i] = x_[i]; v0_[i] = v_[i]; rho0_[i] = rho_[i]; }
-    }
-    void rk3Stage(double c, double dt) override
-    {
-        for (std::size_t i = 0; i < p_.size(); ++i)
-            sphFoam::rk3Stage(x_[i], v_[i], rho_[i], x0_[i], v0_[i], rho0_[i], acc_[i], drho_[i], c, dt);
-    }
-    void symplecticPredict(double dt) override
-    {
-        for (std::size_t i = 0; i < p_.size(); ++i)
-            sphFoam::symplecticPredict(x_[i], v_[i], rho_[i], x0_[i], v0_[i], rho0_[i], acc_[i], drho_[i], dt);
-    }
-    void symplecticCorrect(double dt) override
-    {
-        for (std::size_t i = 0; i < p_.size(); ++i)
-            sphFoam::symplecticCorrect(x_[i], v_[i], rho_[i], x0_[i], v0_[i], rho0_[i], acc_[i], drho_[i], dt);
-    }
-    void verletStep(double dt, bool euler) override
-    {
-        for (std::size_t i = 0; i < p_.size(); ++i)
-            sphFoam::verletStep(x_[i], v_[i], rho_[i], x0_[i], v0_[i], rho0_[i], acc_[i], drho_[i], dt, euler);
+        visitRule(step, [&](const auto& rule)
+        {
+            for (std::size_t i = 0; i < p_.size(); ++i)
+                rule(x_[i], v_[i], rho_[i], x0_[i], v0_[i], rho0_[i], acc_[i], drho_[i]);
+        });
     }
 
     void scaleVelocity(double f) override { for (auto& v : v_) v *= real(f); }

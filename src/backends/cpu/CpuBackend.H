@@ -32,7 +32,7 @@
 namespace sphFoam
 {
 template<int Dim, class Kernel, class Viscosity, class Diffusion, class Friction>
-class CpuBackend final : public BackendUpdates<CpuBackend<Dim, Kernel, Viscosity, Diffusion, Friction>>
+class CpuBackend final : public Backend
 {
 public:
     using Pair = FluidPair<Kernel, Viscosity, Diffusion>;
@@ -96,29 +96,18 @@ public:
     const std::vector<rvec>& acceleration() const { return acc_; }
     const std::vector<real>& densityRate() const { return drho_; }
 
-    void saveState() override
+    //- An update (BackendUpdates.H: the rule, the periodic wrap, x0 moved
+    //  with its particle) as one OpenMP loop over the fluid.
+    void update(const UpdateStep& step) override
     {
-        const int n = int(fluid_.size());
-        #pragma omp parallel for schedule(static)
-        for (int i = 0; i < n; ++i) { x0_[i] = fluid_.x[i]; v0_[i] = fluid_.U[i]; rho0_[i] = fluid_.rho[i]; }
-    }
-
-    //- An update rule (sph/integrators/ParticleUpdates.H) over every fluid
-    //  particle, then the periodic wrap (BackendUpdates names the rules). The
-    //  stored start-of-step position moves with its particle: the RK3 stages
-    //  combine x and x0, which must stay on the same side of the periodic seam.
-    template<class Rule>
-    void applyRule(const Rule& rule)
-    {
-        const int n = int(fluid_.size());
-        #pragma omp parallel for schedule(static)
-        for (int i = 0; i < n; ++i)
+        const ParticleStateView<SavedAbsolute> s{int(fluid_.size()), fluid_.x.data(), fluid_.U.data(),
+                                                 fluid_.rho.data(), x0_.data(), v0_.data(), rho0_.data(),
+                                                 acc_.data(), drho_.data()};
+        applyUpdate(step, s, grid_, [n = s.n](const auto& updateParticle)
         {
-            rule(fluid_.x[i], fluid_.U[i], fluid_.rho[i], x0_[i], v0_[i], rho0_[i], acc_[i], drho_[i]);
-            const dvec before = fluid_.x[i];
-            grid_.wrap(fluid_.x[i]);
-            x0_[i] += fluid_.x[i] - before;
-        }
+            #pragma omp parallel for schedule(static)
+            for (int i = 0; i < n; ++i) updateParticle(i);
+        });
     }
 
     void scaleVelocity(double factor) override

@@ -1,5 +1,8 @@
 // The CUDA back end: the same physics as CpuBackend (every term from src/sph,
-// SPH_HD), looped on the GPU. Included by the CudaBackend*.cu files only.
+// SPH_HD), looped on the GPU. Included by the CudaBackend*.cu files only. Its
+// kernels: CudaKernels.cuh (layouts, the small per-particle ones),
+// CudaEvaluateKernel.cuh (the force evaluation); the update rules are
+// BackendUpdates.H's, as the CPU's.
 //
 // Device data, structure of arrays, fluid by particle index:
 //   x (double3 as dvec), d0 = x0 - x, U, v0, acc (rvec), rho, rho0, mass, drho
@@ -17,24 +20,18 @@
 //                 cell is the index order, as CellList's counting sort
 //   cellStarts    begin of each cell in the sorted order
 //   gatherPoints  pos and points in cell order (k = sorted position)
-//   evaluate      one thread per sorted position k: the rows of cells around it
-//                 (RowCursor over cells of R/2: x-rows merged and cut to the
-//                 support sphere, 2.6 x fewer candidates in 3-D than 3 x 3 x 3
-//                 cells of R) read pos/points contiguously; the pair vector is
-//                 rebuilt in float from the cell-relative positions and small
-//                 integer cell offsets; the warp scans candidates in step and
-//                 queues each lane's neighbours in shared memory, then runs
-//                 FluidPair::operator() over the queues (gather: no atomics,
-//                 the lanes busy); then the walls over the boundary rows
-//                 (sph/boundary/WallInteraction.H, as the CPU's); acc and drho
-//                 by particle index; the step limits reduced warp by warp into
-//                 one accumulator (atomics), which the host copies back (24 bytes).
-// The update rules (sph/integrators/ParticleUpdates.H) run one thread per
-// particle, then wrap periodic positions and move x0 by the same offset.
+//   evaluate      one thread per sorted position k (CudaEvaluateKernel.cuh):
+//                 the fluid pairs, the walls, the step limits into one
+//                 accumulator, which the host copies back (24 bytes).
+// The update rules (sph/integrators/ParticleUpdates.H through
+// BackendUpdates.H) run one thread per particle, then wrap periodic positions;
+// x0 is kept as the offset d0 (SavedOffset).
 // reorder() (every reorderInterval steps) permutes the state into cell order,
 // so that the gathers above read nearly contiguous memory.
 #pragma once
 
+#include "CudaEvaluateKernel.cuh"
+#include "CudaKernels.cuh"
 #include "CudaOpenBoundary.H"
 #include "CudaPrimitives.H"
 #include "DeviceArray.H"
@@ -54,7 +51,6 @@
 
 #include "sph/boundary/WallInteraction.H"
 #include "sph/eos/Tait.H"
-#include "sph/integrators/ParticleUpdates.H"
 #include "sph/pair/FluidPair.H"
 
 #include <cmath>
@@ -69,314 +65,8 @@
 
 namespace sphFoam
 {
-namespace cudaKernels
-{
-constexpr int blockSize = 128;
-//- Blocks an SM should hold of the force kernel: caps its registers (65536 /
-//  (128 x minBlocks)) for occupancy. 0: no cap (56 registers, 56 % occupancy on
-//  sm_90). CMake SPHFOAM_CUDA_MIN_BLOCKS, for measuring the trade against spills.
-#if defined(SPHFOAM_CUDA_MIN_BLOCKS) && SPHFOAM_CUDA_MIN_BLOCKS > 0
-#define SPH_EVALUATE_BOUNDS __launch_bounds__(blockSize, SPHFOAM_CUDA_MIN_BLOCKS)
-#else
-#define SPH_EVALUATE_BOUNDS __launch_bounds__(blockSize)
-#endif
-inline unsigned blocks(int n) { return unsigned((n + blockSize - 1) / blockSize); }
-
-//- The fluid state an update rule changes (device pointers).
-struct FluidState
-{
-    dvec* x;
-    rvec* U;
-    real* rho;
-    rvec* d0;   //!< x0 - x: the start-of-step (Verlet: previous) position as an offset
-    rvec* v0;
-    real* rho0;
-    const rvec* acc;
-    const real* drho;
-};
-
-//- A fluid particle's values for its neighbours' pair terms, in cell order,
-//  packed in two 16-byte words (v, rho) and (P/rho^2, c, m, m/rho): the loop
-//  over candidates loads them with two vector loads.
-template<class T> struct Packed4;
-template<> struct Packed4<float> { using type = float4; };
-template<> struct Packed4<double> { using type = double4_32a; };
-using real4 = typename Packed4<real>::type;
-
-struct alignas(16) PackedPoint
-{
-    real4 a, b;
-    SPH_HD FluidPoint unpack() const { return FluidPoint{rvec(a.x, a.y, a.z), a.w, b.x, b.y, b.z, b.w}; }
-};
-
-//- Position relative to the lower corner of its cell (x, y, z, as real: exact
-//  to a float ulp of the cell size however far from the origin), and the
-//  cell's coordinate along x (w, as int bits; for the boundary cx*32 + patch).
-//  Two particles' pair vector is rebuilt from these and the small integer
-//  cell offsets of the visited row (NeighbourRow).
-SPH_HD real4 cellRelative(const CellGrid& g, const dvec& x, int tag)
-{
-    int c[3];
-    g.cellCoords(x, c);
-    real4 p;
-    p.x = real(x.x - (g.lo_[0] + c[0] * g.cs_[0]));
-    p.y = real(x.y - (g.lo_[1] + c[1] * g.cs_[1]));
-    p.z = real(x.z - (g.lo_[2] + c[2] * g.cs_[2]));
-#ifdef __CUDA_ARCH__
-    if constexpr (sizeof(real) == 4) p.w = __int_as_float(tag); else p.w = __longlong_as_double((long long)tag);
-#else
-    p.w = real(tag);
-#endif
-    return p;
-}
-
-SPH_HD int tagOf(const real4& p)
-{
-#ifdef __CUDA_ARCH__
-    if constexpr (sizeof(real) == 4) return __float_as_int(p.w); else return int(__double_as_longlong(p.w));
-#else
-    return int(p.w);
-#endif
-}
-
-static __global__ void cellKeyKernel(int n, CellGrid grid, const dvec* __restrict__ x, int* __restrict__ key,
-                              int* __restrict__ index)
-{
-    const int i = int(blockIdx.x * blockDim.x + threadIdx.x);
-    if (i >= n) return;
-    key[i] = grid.cellIndex(x[i]);
-    index[i] = i;
-}
-
-//- After the sort: the cell-ordered copies of what neighbours read (k is the
-//  sorted position, i = sorted[k] the particle).
-static __global__ void gatherPointsKernel(int n, CellGrid grid, TaitEquationOfState eos, const int* __restrict__ sorted,
-                                          const dvec* __restrict__ x, const rvec* __restrict__ U,
-                                          const real* __restrict__ rho, const real* __restrict__ mass,
-                                          real4* __restrict__ pos, PackedPoint* __restrict__ points)
-{
-    const int k = int(blockIdx.x * blockDim.x + threadIdx.x);
-    if (k >= n) return;
-    const int i = sorted[k];
-    const dvec xi = x[i];
-    const real r = rho[i];
-    const real m = mass[i];
-    const rvec v = U[i];
-    const real P = eos.pressure(r);
-    pos[k] = cellRelative(grid, xi, grid.axisCell(xi.x, 0));
-    PackedPoint pp;
-    pp.a = real4{v.x, v.y, v.z, r};
-    pp.b = real4{P / (r * r), eos.soundSpeed(r), m, m / r};
-    points[k] = pp;
-}
-
-//- The static boundary in cell order: cell-relative positions, w = cx*32 + patch.
-static __global__ void packBoundaryKernel(int n, CellGrid grid, const dvec* __restrict__ x, const int* __restrict__ patch,
-                                          real4* __restrict__ pos)
-{
-    const int j = int(blockIdx.x * blockDim.x + threadIdx.x);
-    if (j >= n) return;
-    pos[j] = cellRelative(grid, x[j], grid.axisCell(x[j].x, 0) * 32 + patch[j]);
-}
-
-//- The step limits of one evaluation, reduced on the device: max |a|^2, max mu,
-//  max |v|^2 as the bits of non-negative floats (ordered as unsigned ints) and
-//  the pair count.
-struct LimitAccumulator
-{
-    unsigned acc2, mu, speed2;
-    unsigned pad;
-    unsigned long long pairs;
-};
-
-template<class Pair, class Friction>
-struct EvaluateArgs
-{
-    int n;
-    CellGrid grid;
-    Pair pair;
-    WallInteraction<Friction> wall;   //!< its Lennard-Jones table in device memory
-    rvec g;
-    RowGrid rows;                //!< the grid for the row cursor (float)
-    int reach;                   //!< cells the search radius spans (cells of R / reach)
-    float fluidRadius;           //!< trimming radius of the fluid rows (the support, + radiusMargin)
-    float boundaryRadius;        //!< of the boundary rows (Lennard-Jones and friction ranges)
-    const int* cellStart;        //!< fluid cells (this evaluation)
-    const int* sorted;           //!< fluid indices in cell order
-    const dvec* x;               //!< by particle index
-    const std::int64_t* id;      //!< by particle index, tagged (encodeId)
-    const real4* pos;            //!< by sorted position (cellRelative)
-    const PackedPoint* points;   //!< by sorted position
-    int nBoundary;
-    const int* boundaryCellStart;
-    const unsigned char* boundaryNear;   //!< by fluid cell: a boundary particle within reach cells
-    const real4* boundaryPos;    //!< in cell order, w = cx*32 + patch
-    rvec* acc;
-    real* drho;
-    LimitAccumulator* limits;
-};
-
-__device__ inline void warpMaxAtomic(unsigned* target, unsigned v)
-{
-    for (int o = 16; o > 0; o >>= 1) v = max(v, __shfl_xor_sync(0xffffffffu, v, o));
-    if ((threadIdx.x & 31) == 0 && v) atomicMax(target, v);
-}
-
-//- A lane's neighbours found and not yet evaluated: the pair vector and B's
-//  sorted position, in shared memory, lane-major (conflict-free).
-struct alignas(sizeof(real) * 4) QueuedPair   // one vector store / load
-{
-    real x, y, z;
-    int m;
-};
-constexpr int queueLength = sizeof(real) == 4 ? 16 : 8;   // 32 KB a block of 128 either way
-
-//- One thread per sorted position k; the warp scans its lanes' candidates in
-//  step and evaluates their neighbours in step. A lane's candidates are ~2.6 x
-//  its neighbours (trimmed rows), so a pair body run per candidate as it is
-//  found (the first version) left ~40 % of the lanes idle through it. Here each
-//  scan step tests one candidate a lane and queues a neighbour; when a lane's
-//  queue is full, or every lane is done, the warp runs the pair body over the
-//  queues with all lanes busy but at the queues' uneven ends. Each lane still
-//  sums its neighbours in the visit's order: the result is that of the simple
-//  loop. Lanes past n take part in the warp's votes with nothing to do.
-template<class Pair, class Friction>
-__global__ void SPH_EVALUATE_BOUNDS evaluateKernel(const EvaluateArgs<Pair, Friction> a)
-{
-    __shared__ QueuedPair queue[queueLength][blockSize];
-    const unsigned full = 0xffffffffu;
-    const int tid = int(threadIdx.x);
-    const int k = int(blockIdx.x * blockDim.x + threadIdx.x);
-    const bool mine = k < a.n;
-    const int i = mine ? a.sorted[k] : 0;
-    int c[3] = {0, 0, 0};
-    real4 pa{};
-    FluidPoint A{};
-    if (mine)
-    {
-        a.grid.cellCoords(a.x[i], c);
-        pa = a.pos[k];
-        A = a.points[k].unpack();
-    }
-    const float lA[3] = {float(pa.x), float(pa.y), float(pa.z)};
-    const real support2 = a.pair.kernel.support2();
-
-    FluidRates rates;
-    RowCursor cur;
-    bool more = mine && cur.start(a.rows, a.cellStart, c, lA, a.fluidRadius, a.reach);
-    int queued = 0;
-    for (;;)
-    {
-        const bool anyMore = __any_sync(full, more);
-        if (more)
-        {
-            const int m = cur.m;
-            const real4 pb = a.pos[m];
-            const rvec r = cur.off.pairVector(pa, pb, tagOf(pb));
-            if (magSqr(r) < support2 && m != k) queue[queued++][tid] = QueuedPair{r.x, r.y, r.z, m};
-            if (++cur.m == cur.end) more = cur.next(a.rows, a.cellStart);
-        }
-        if (anyMore && !__any_sync(full, queued == queueLength)) continue;
-        const int longest = __reduce_max_sync(full, unsigned(queued));
-        for (int j = 0; j < longest; ++j)
-            if (j < queued)
-            {
-                const QueuedPair q = queue[j][tid];
-                const rvec r(q.x, q.y, q.z);
-                a.pair(A, a.points[q.m].unpack(), r, magSqr(r), rates);
-            }
-        queued = 0;
-        if (!anyMore) break;
-    }
-
-    DeviceLimits l;
-    if (mine)
-    {
-        // The walls (sph/boundary/WallInteraction.H, as the CPU's): gravity,
-        // Lennard-Jones and friction over the boundary rows, the inlet's and
-        // the ghosts' masks, the step limits.
-        WallSum walls = a.wall.begin(rates, a.g);
-        RowCursor bc;
-        if (a.nBoundary > 0 && a.boundaryNear[a.grid.cellIndex(c[0], c[1], c[2])]
-            && bc.start(a.rows, a.boundaryCellStart, c, lA, a.boundaryRadius, a.reach))
-            do
-            {
-                for (int j = bc.m; j < bc.end; ++j)
-                {
-                    const real4 pb = a.boundaryPos[j];
-                    const int tag = tagOf(pb);
-                    const rvec r = bc.off.pairVector(pa, pb, tag >> 5);
-                    a.wall.add(walls, r, magSqr(r), tag & 31);
-                }
-            } while (bc.next(a.rows, a.boundaryCellStart));
-        const std::int64_t tag = a.id[i];
-        const WallFinished f = a.wall.finish(walls, rates, A.v, tag >= inflowIdBit, tag < 0);
-        a.acc[i] = f.acc;
-        a.drho[i] = f.drho;
-        if (f.limits)
-        {
-            l.acc2 = f.acc2;
-            l.mu = f.mu;
-            l.speed2 = f.speed2;
-            l.pairs = f.pairs;
-        }
-    }
-    // One atomic per warp and limit (no per-particle array, no second pass).
-    warpMaxAtomic(&a.limits->acc2, __float_as_uint(float(l.acc2)));
-    warpMaxAtomic(&a.limits->mu, __float_as_uint(float(l.mu)));
-    warpMaxAtomic(&a.limits->speed2, __float_as_uint(float(l.speed2)));
-    unsigned long long pairs = l.pairs;
-    for (int o = 16; o > 0; o >>= 1) pairs += __shfl_xor_sync(0xffffffffu, pairs, o);
-    if ((threadIdx.x & 31) == 0 && pairs) atomicAdd(&a.limits->pairs, pairs);
-}
-
-//- An update rule over every fluid particle, then the periodic wrap. x0 is
-//  stored as the offset d0 = x0 - x in real: it is at most a few dt |v| (x0
-//  is the step's start or the previous step), so float keeps it to ~1e-8 dx
-//  (12 bytes a particle instead of 24). The wrap moves x and x0 together: d0
-//  is the same before and after it.
-template<class Rule>
-__global__ void updateKernel(int n, CellGrid grid, Rule rule, FluidState s)
-{
-    const int i = int(blockIdx.x * blockDim.x + threadIdx.x);
-    if (i >= n) return;
-    dvec x = s.x[i];
-    dvec x0 = x + dvec(s.d0[i]);
-    rule(x, s.U[i], s.rho[i], x0, s.v0[i], s.rho0[i], s.acc[i], s.drho[i]);
-    s.d0[i] = rvec(x0 - x);
-    grid.wrap(x);
-    s.x[i] = x;
-}
-
-static __global__ void saveStateKernel(int n, const rvec* __restrict__ U, const real* __restrict__ rho,
-                                       rvec* __restrict__ d0, rvec* __restrict__ v0, real* __restrict__ rho0)
-{
-    const int i = int(blockIdx.x * blockDim.x + threadIdx.x);
-    if (i >= n) return;
-    d0[i] = rvec();   // x0 = x
-    v0[i] = U[i];
-    rho0[i] = rho[i];
-}
-
-static __global__ void scaleVelocityKernel(int n, real f, rvec* __restrict__ U, rvec* __restrict__ v0)
-{
-    const int i = int(blockIdx.x * blockDim.x + threadIdx.x);
-    if (i >= n) return;
-    U[i] *= f;
-    v0[i] *= f;
-}
-
-template<class T>
-__global__ void gatherKernel(int n, const int* __restrict__ order, const T* __restrict__ in, T* __restrict__ out)
-{
-    const int k = int(blockIdx.x * blockDim.x + threadIdx.x);
-    if (k >= n) return;
-    out[k] = in[order[k]];
-}
-} // namespace cudaKernels
-
 template<int Dim, class Kernel, class Viscosity, class Diffusion, class Friction>
-class CudaBackend final : public BackendUpdates<CudaBackend<Dim, Kernel, Viscosity, Diffusion, Friction>>
+class CudaBackend final : public Backend
 {
 public:
     using Pair = FluidPair<Kernel, Viscosity, Diffusion>;
@@ -407,29 +97,7 @@ public:
         boundaryRadius_ = std::sqrt(walls.template reach2<Friction>()) * (1 + RowCursor::radiusMargin);
         lj_.upload(walls.lj);
         wall_ = WallInteraction<Friction>{lj_.data(), walls.ljRange2, walls.template frictionTerm<Friction>()};
-
-        // Static boundary: into its cell order once (the visit then needs no indirection).
-        {
-            ParticleSet b = boundary;
-            CellList cells;
-            cells.build(b.x, grid_);
-            b.applyPermutation(cells.order());
-            nBoundary_ = int(b.size());
-            DeviceArray<dvec> bx;
-            DeviceArray<int> bp;
-            bx.upload(b.x);
-            bp.upload(b.patch);
-            boundaryPos_.resize(b.size());
-            if (nBoundary_ > 0)
-            {
-                cudaKernels::packBoundaryKernel<<<cudaKernels::blocks(nBoundary_), cudaKernels::blockSize>>>(
-                    nBoundary_, grid_, bx.data(), bp.data(), boundaryPos_.data());
-                SPH_CUDA_LAUNCHED("packBoundaryKernel");
-                SPH_CUDA(cudaDeviceSynchronize());
-            }
-            boundaryCellStart_.upload(cells.cellStart());
-            boundaryNear_.upload(cellsNearBoundary(cells.cellStart()));
-        }
+        packBoundary(boundary);
 
         cellStart_.resize(std::size_t(nCells_) + 1);
         SPH_CUDA(cudaStreamCreate(&stream_));
@@ -450,29 +118,6 @@ public:
         if (stream_) cudaStreamDestroy(stream_);
     }
 
-    //- The fluid part of the construction again; the grid, the static
-    //  boundary (its packing and near-cell flags: the costly part of a
-    //  construction), the stream and the pair counter stay. The evaluation
-    //  graph holds the old arrays and count: it is captured again.
-    //  OpenBoundaryBackend rebuilds through this every ~dx/U of flow.
-    bool replaceFluid(const ParticleSet& fluid) override
-    {
-        dropGraph();
-        setFluid(fluid);
-        return true;
-    }
-
-    //- The inlet's and outlet's exchange on the device (CudaOpenBoundary.H),
-    //  then the fluid's work arrays and order as setFluid leaves them.
-    //  SPHFOAM_CUDA_DEVICE_EXCHANGE=0: declined (the host path, for comparison).
-    bool exchangeOpenBoundaries(const OpenBoundaryRule& rule, long& entered, long& left) override
-    {
-        if (!deviceExchange_) return false;
-        dropGraph();
-        n_ = openBoundary_.apply(rule, n_, CudaFluidArrays{x_, U_, rho_, mass_, id_}, entered, left);
-        prepareFluid();
-        return true;
-    }
     CudaBackend(const CudaBackend&) = delete;
     CudaBackend& operator=(const CudaBackend&) = delete;
 
@@ -504,7 +149,136 @@ public:
         return n_ > 0 ? reportPairs(readLimits()) : 0;
     }
 
+    //- The fluid part of the construction again; the grid, the static
+    //  boundary (its packing and near-cell flags: the costly part of a
+    //  construction), the stream and the pair counter stay. The evaluation
+    //  graph holds the old arrays and count: it is captured again.
+    //  OpenBoundaryBackend rebuilds through this every ~dx/U of flow.
+    bool replaceFluid(const ParticleSet& fluid) override
+    {
+        dropGraph();
+        setFluid(fluid);
+        return true;
+    }
+
+    //- The inlet's and outlet's exchange on the device (CudaOpenBoundary.H),
+    //  then the fluid's work arrays and order as setFluid leaves them.
+    //  SPHFOAM_CUDA_DEVICE_EXCHANGE=0: declined (the host path, for comparison).
+    bool exchangeOpenBoundaries(const OpenBoundaryRule& rule, long& entered, long& left) override
+    {
+        if (!deviceExchange_) return false;
+        dropGraph();
+        n_ = openBoundary_.apply(rule, n_, CudaFluidArrays{x_, U_, rho_, mass_, id_}, entered, left);
+        prepareFluid();
+        return true;
+    }
+
+    //- An update (BackendUpdates.H: the rule, the periodic wrap; x0 as the
+    //  offset d0) as one kernel, one thread a particle.
+    void update(const UpdateStep& step) override
+    {
+        if (n_ == 0) return;
+        const ParticleStateView<SavedOffset> s{n_, x_.data(), U_.data(), rho_.data(), d0_.data(), v0_.data(),
+                                               rho0_.data(), acc_.data(), drho_.data()};
+        applyUpdate(step, s, grid_, [n = n_](const auto& updateParticle)
+        {
+            cudaKernels::forEachParticleKernel<<<cudaKernels::blocks(n), cudaKernels::blockSize>>>(n, updateParticle);
+            SPH_CUDA_LAUNCHED("forEachParticleKernel (update)");
+        });
+    }
+
+    void scaleVelocity(double factor) override
+    {
+        if (n_ == 0) return;
+        cudaKernels::scaleVelocityKernel<<<cudaKernels::blocks(n_), cudaKernels::blockSize>>>(
+            n_, real(factor), U_.data(), v0_.data());
+        SPH_CUDA_LAUNCHED("scaleVelocityKernel");
+    }
+
+    //- Gather every per-particle array into cell order (the sort is stable:
+    //  the same permutation as CellList's).
+    void reorder() override
+    {
+        using namespace cudaKernels;
+        if (n_ == 0) return;
+        cellKeyKernel<<<blocks(n_), blockSize>>>(n_, grid_, x_.data(), keyScratch(), indexScratch());
+        SPH_CUDA_LAUNCHED("cellKeyKernel");
+        sortByCell();
+        permute(x_);
+        permute(U_);
+        permute(rho_);
+        permute(mass_);
+        permute(id_);
+        permute(d0_);
+        permute(v0_);
+        permute(rho0_);
+    }
+
+    void download(ParticleSet& out) override
+    {
+        out = ParticleSet(name_);
+        x_.download(out.x);
+        U_.download(out.U);
+        rho_.download(out.rho);
+        out.p.resize(out.rho.size());   // the equation of state on the host (no device array for p)
+        for (std::size_t i = 0; i < out.rho.size(); ++i) out.p[i] = eos_.pressure(out.rho[i]);
+        mass_.download(out.mass);
+        id_.download(out.id);
+        out.patch.resize(std::size_t(n_));
+        for (std::size_t i = 0; i < out.id.size(); ++i) decodeId(out.id[i], out.patch[i]);
+    }
+
+    //- x, U, rho from the host, in download()'s order (a parallel run's ghost refresh).
+    void upload(const ParticleSet& in) override
+    {
+        if (in.size() != std::size_t(n_))
+            throw FatalError("cuda back end upload: " + std::to_string(in.size()) + " particles for " + std::to_string(n_));
+        x_.upload(in.x);
+        U_.upload(in.U);
+        rho_.upload(in.rho);
+    }
+
+    std::size_t countOutside() const override
+    {
+        x_.download(hostX_);
+        return grid_.countOutside(hostX_);
+    }
+
+    //- Device memory per fluid particle (bytes), and in all (with the boundary,
+    //  cells and CUB's scratch).
+    std::size_t bytesPerParticle() const
+    {
+        // x; x0 - x, U, v0, acc; rho, rho0, mass, drho; id; sorted; the cell-ordered work arrays
+        return sizeof(dvec) + sizeof(rvec) * 4 + sizeof(real) * 4 + sizeof(std::int64_t) + sizeof(int)
+             + sizeof(cudaKernels::real4) + sizeof(cudaKernels::PackedPoint);
+    }
+
 private:
+    //- The static boundary into its cell order, once (the visit then needs
+    //  no indirection): packed positions, cell starts, near-cell flags.
+    void packBoundary(const ParticleSet& boundary)
+    {
+        ParticleSet b = boundary;
+        CellList cells;
+        cells.build(b.x, grid_);
+        b.applyPermutation(cells.order());
+        nBoundary_ = int(b.size());
+        DeviceArray<dvec> bx;
+        DeviceArray<int> bp;
+        bx.upload(b.x);
+        bp.upload(b.patch);
+        boundaryPos_.resize(b.size());
+        if (nBoundary_ > 0)
+        {
+            cudaKernels::packBoundaryKernel<<<cudaKernels::blocks(nBoundary_), cudaKernels::blockSize>>>(
+                nBoundary_, grid_, bx.data(), bp.data(), boundaryPos_.data());
+            SPH_CUDA_LAUNCHED("packBoundaryKernel");
+            SPH_CUDA(cudaDeviceSynchronize());
+        }
+        boundaryCellStart_.upload(cells.cellStart());
+        boundaryNear_.upload(cellsNearBoundary(cells.cellStart()));
+    }
+
     //- The fluid's arrays from the host (wrapped as CpuBackend does), then
     //  into cell order; the start-of-step state and rates zeroed.
     void setFluid(const ParticleSet& fluid)
@@ -654,97 +428,6 @@ private:
         reportedPairs_ = l.pairs;
         return p;
     }
-
-public:
-
-    void saveState() override
-    {
-        if (n_ == 0) return;
-        cudaKernels::saveStateKernel<<<cudaKernels::blocks(n_), cudaKernels::blockSize>>>(
-            n_, U_.data(), rho_.data(), d0_.data(), v0_.data(), rho0_.data());
-        SPH_CUDA_LAUNCHED("saveStateKernel");
-    }
-
-
-    void scaleVelocity(double factor) override
-    {
-        if (n_ == 0) return;
-        cudaKernels::scaleVelocityKernel<<<cudaKernels::blocks(n_), cudaKernels::blockSize>>>(
-            n_, real(factor), U_.data(), v0_.data());
-        SPH_CUDA_LAUNCHED("scaleVelocityKernel");
-    }
-
-    //- Gather every per-particle array into cell order (the sort is stable:
-    //  the same permutation as CellList's).
-    void reorder() override
-    {
-        using namespace cudaKernels;
-        if (n_ == 0) return;
-        cellKeyKernel<<<blocks(n_), blockSize>>>(n_, grid_, x_.data(), keyScratch(), indexScratch());
-        SPH_CUDA_LAUNCHED("cellKeyKernel");
-        sortByCell();
-        permute(x_);
-        permute(U_);
-        permute(rho_);
-        permute(mass_);
-        permute(id_);
-        permute(d0_);
-        permute(v0_);
-        permute(rho0_);
-    }
-
-    void download(ParticleSet& out) override
-    {
-        out = ParticleSet(name_);
-        x_.download(out.x);
-        U_.download(out.U);
-        rho_.download(out.rho);
-        out.p.resize(out.rho.size());   // the equation of state on the host (no device array for p)
-        for (std::size_t i = 0; i < out.rho.size(); ++i) out.p[i] = eos_.pressure(out.rho[i]);
-        mass_.download(out.mass);
-        id_.download(out.id);
-        out.patch.resize(std::size_t(n_));
-        for (std::size_t i = 0; i < out.id.size(); ++i) decodeId(out.id[i], out.patch[i]);
-    }
-
-    //- x, U, rho from the host, in download()'s order (a parallel run's ghost refresh).
-    void upload(const ParticleSet& in) override
-    {
-        if (in.size() != std::size_t(n_))
-            throw FatalError("cuda back end upload: " + std::to_string(in.size()) + " particles for " + std::to_string(n_));
-        x_.upload(in.x);
-        U_.upload(in.U);
-        rho_.upload(in.rho);
-    }
-
-    std::size_t countOutside() const override
-    {
-        x_.download(hostX_);
-        return grid_.countOutside(hostX_);
-    }
-
-    //- Device memory per fluid particle (bytes), and in all (with the boundary,
-    //  cells and CUB's scratch).
-    std::size_t bytesPerParticle() const
-    {
-        // x; x0 - x, U, v0, acc; rho, rho0, mass, drho; id; sorted; the cell-ordered work arrays
-        return sizeof(dvec) + sizeof(rvec) * 4 + sizeof(real) * 4 + sizeof(std::int64_t) + sizeof(int)
-             + sizeof(cudaKernels::real4) + sizeof(cudaKernels::PackedPoint);
-    }
-
-    //- An update rule (sph/integrators/ParticleUpdates.H) over every fluid
-    //  particle, then the periodic wrap (BackendUpdates names the rules).
-    template<class Rule>
-    void applyRule(const Rule& rule)
-    {
-        if (n_ == 0) return;
-        const cudaKernels::FluidState s{x_.data(), U_.data(), rho_.data(), d0_.data(), v0_.data(), rho0_.data(),
-                                        acc_.data(), drho_.data()};
-        cudaKernels::updateKernel<<<cudaKernels::blocks(n_), cudaKernels::blockSize>>>(n_, grid_, rule, s);
-        SPH_CUDA_LAUNCHED("updateKernel");
-    }
-
-private:
 
     //- The sort's input indices live in the points array (free until gatherPoints).
     int* indexScratch() { return reinterpret_cast<int*>(points_.data()); }

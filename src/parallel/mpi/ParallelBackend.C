@@ -311,12 +311,6 @@ StepLimits ParallelBackend::evaluate()
     return l;
 }
 
-void ParallelBackend::verletStep(double dt, bool euler)
-{
-    lastDt_ = dt;
-    local_->verletStep(dt, euler);
-}
-
 void ParallelBackend::download(ParticleSet& out)
 {
     local_->download(scratch_);

@@ -59,7 +59,6 @@ public:
     //- Through evaluate() (the ghosts and the global pair count; Backend's form).
     void evaluateRates() override { Backend::evaluateRates(); }
     unsigned long long takeUnreportedPairs() override { return Backend::takeUnreportedPairs(); }
-    void verletStep(double dt, bool euler) override;
     //- Not offered: download() gives the owned particles only.
     void upload(const ParticleSet& fluid) override { Backend::upload(fluid); }
     //- Nothing: the local back end is rebuilt (and so sorted by cell) every step.

@@ -1,9 +1,9 @@
 // Per-particle update rules of the time integrators, written once for both back
 // ends. The state of a fluid particle is (x, v, rho); its rates (v, a, drho) come
 // from the force evaluation. The host-side drivers (solver/Integrator.H) decide
-// which rule runs when; the back ends run a rule over every fluid particle
-// (backends/common/BackendUpdates.H: the rule structs at the end of this file,
-// one loop a back end).
+// which rule runs when (an UpdateStep, UpdateStep.H, names it); the back ends
+// run it over every fluid particle (backends/common/BackendUpdates.H: the rule
+// structs at the end of this file, one loop a back end).
 #pragma once
 
 #include "primitives/Vec3.H"
