@@ -7,6 +7,6 @@ namespace sphFoam
 void Backend::upload(const ParticleSet&)
 {
     throw FatalError("the " + name() + " back end cannot take a fluid state from the host (upload): "
-                     "parallel runs need the cpu back end");
+                     "a parallel run refreshes its ghosts this way (the cpu and cuda back ends offer it)");
 }
 } // namespace sphFoam

@@ -29,7 +29,7 @@
 #include "OpenBoundaryRule.H"
 #include "case/InletBuffer.H"
 #include "case/SceneParameters.H"
-#include "SphRun.H"
+#include "BackendFactory.H"
 
 #include "ParticleSet.H"
 

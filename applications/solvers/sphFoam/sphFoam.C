@@ -6,7 +6,7 @@
 #include "BackendSelection.H"
 #include "error/error.H"
 #include "log/Banner.H"
-#include "solver/SphRun.H"
+#include "solver/TimeLoop.H"
 
 #ifdef SPHFOAM_HAVE_MPI
 #include "Mpi.H"
@@ -60,7 +60,7 @@ int main(int argc, char** argv)
                                  "etc/installDependencies, and rebuild)");
 #endif
             }
-            runSph(args, selectBackend(requested));
+            TimeLoop(args, selectBackend(requested)).run();
             return 0;
         });
 #ifdef SPHFOAM_HAVE_MPI

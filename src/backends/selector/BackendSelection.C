@@ -5,6 +5,7 @@
 #include "CudaBackendFactory.H"
 #endif
 
+#include "case/SceneParameters.H"
 #include "error/error.H"
 
 #include <algorithm>

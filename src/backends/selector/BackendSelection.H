@@ -8,7 +8,7 @@
 //         compiled for it; cpu otherwise, with a log line saying why
 #pragma once
 
-#include "solver/SphRun.H"
+#include "solver/BackendFactory.H"
 
 #include <string>
 
@@ -29,7 +29,7 @@ void checkBackendName(const std::string& name);
 //  cuda when it cannot run the scene.
 std::string resolveBackend(const std::string& requested, const SceneParameters& scene, std::string* note = nullptr);
 
-//- The factory for runSph: requested = "" takes the scene's backend entry.
+//- The factory for the TimeLoop: requested = "" takes the scene's backend entry.
 //  Logs the choice.
 BackendFactory selectBackend(const std::string& requested);
 } // namespace sphFoam

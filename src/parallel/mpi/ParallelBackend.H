@@ -36,7 +36,8 @@
 
 #include "ParticleSet.H"
 #include "solver/BackendDecorator.H"
-#include "solver/SphRun.H"
+#include "case/SceneParameters.H"
+#include "solver/BackendFactory.H"
 
 #include <memory>
 #include <unordered_map>

@@ -7,7 +7,7 @@
 #include "BackendSelection.H"
 #include "argList/ArgList.H"
 #include "error/error.H"
-#include "solver/SphRun.H"
+#include "solver/TimeLoop.H"
 
 #include <filesystem>
 #include <iostream>
@@ -51,7 +51,7 @@ int runParallel(const ArgList& args)
     if (rank == 0)
         std::cout << "sphFoam -parallel: " << size << " ranks, processor folders of " << caseDir.string() << "\n"
                   << std::endl;
-    runSph(args, factory, options);
+    TimeLoop(args, factory, options).run();
     // Every processor's series is complete: one over all of them for ParaView.
     mpi::barrier();
     if (rank == 0 && !args.dryRun())

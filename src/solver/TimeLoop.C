@@ -1,0 +1,296 @@
+#include "TimeLoop.H"
+
+#include "Integrator.H"
+#include "OpenBoundaryBackend.H"
+#include "SceneLog.H"
+
+#include "case/ParticleFields.H"
+#include "error/RunTimeGuardError.H"
+
+#include "argList/ArgList.H"
+#include "dictionary/Dictionary.H"
+#include "log/Banner.H"
+#include "timeFolders/TimeFolderReader.H"
+
+#include <csignal>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+
+namespace sphFoam
+{
+namespace
+{
+//- SIGINT/SIGTERM: write the current time and stop, as OpenFOAM's writeNow.
+volatile std::sig_atomic_t stopSignal = 0;
+extern "C" void onStopSignal(int sig) { stopSignal = sig; }
+
+//- Time spent bringing the state to the host (checks, writes, function
+//  objects): reported apart from the stepping.
+struct HostTimer
+{
+    double& total;
+    double start = elapsedClockTime();
+    ~HostTimer() { total += elapsedClockTime() - start; }
+};
+
+RunOptions serialOptions(const ArgList& args)
+{
+    RunOptions options;
+    options.caseDir = args.caseDir();
+    return options;
+}
+
+void checkPatchIds(const ParticleSet& boundary, const SceneParameters& scene, const std::filesystem::path& folder)
+{
+    for (int patch : boundary.patch)
+        if (patch < 0 || patch >= int(scene.patches.size()))
+            throw FatalError((folder / "lagrangian/boundary/patch").string() + ": patch id " + std::to_string(patch)
+                             + " is not one of the " + std::to_string(scene.patches.size())
+                             + " patches of constant/domain");
+}
+} // namespace
+
+TimeLoop::TimeLoop(const ArgList& args, const BackendFactory& factory) : TimeLoop(args, factory, serialOptions(args)) {}
+
+TimeLoop::TimeLoop(const ArgList& args, const BackendFactory& factory, const RunOptions& options)
+    : options_(options), dryRun_(args.dryRun()), time_(options.caseDir), scene_(SceneParameters::read(options.caseDir)),
+      startName_(time_.startTimeName()), guards_(RunTimeGuards::read(time_.controlDict()))
+{
+    const auto& caseDir = options_.caseDir;
+    std::cout << "Create time: " << time_.describe() << "\n" << std::endl;
+    std::cout << "Reading particles from " << startName_ << "/lagrangian" << std::endl;
+    ParticleSet fluid = readParticles(caseDir, startName_, "fluid");
+    boundary_ = readParticles(caseDir, startName_, "boundary");
+    checkPatchIds(boundary_, scene_, caseDir / startName_);
+    if (fluid.empty()) throw FatalError((caseDir / startName_).string() + ": no fluid particles");
+
+    integrator_ = Integrator::New(scene_.integrator, scene_.verletEulerInterval);
+    backend_ = scene_.openBoundaries()
+                 ? std::make_unique<OpenBoundaryBackend>(scene_, fluid, boundary_, factory, options_.maxOverRanks)
+                 : factory(scene_, fluid, boundary_);
+    const bool previousState = integrator_->usesPreviousState() && readPreviousState(fluid.id);
+    integrator_->start(time_.timeIndex(), previousState);
+    printScene(scene_, *backend_, *integrator_, fluid.size(), boundary_.size());
+    if (integrator_->usesPreviousState())
+        std::cout << (previousState ? "Verlet: the previous step's velocity and density read from " + startName_
+                                            + " (Uprev, rhoPrev): the run goes on as the one that wrote them\n"
+                                    : "Verlet: no previous state taken from " + startName_
+                                          + " (no Uprev, rhoPrev there, or a back end that does not take them): the "
+                                            "first step is an Euler step\n")
+                  << std::endl;
+    // Function objects are read with the case, so that sphFoam -dry-run
+    // checks them too (a dry run opens no table).
+    readFunctionObjects(args);
+    lastGood_ = std::move(fluid);
+    lastGoodTime_ = time_.value();
+    lastGoodIndex_ = time_.timeIndex();
+}
+
+TimeLoop::~TimeLoop() = default;
+
+bool TimeLoop::readPreviousState(const std::vector<std::int64_t>& ids)
+{
+    // Verlet's previous velocity and density, where the start time has them
+    // (written by a Verlet run): the restart then steps as the run that wrote it.
+    const io::FieldSet f = io::readCloud(options_.caseDir, startName_, "fluid");
+    const auto U0 = f.vectors.find("Uprev");
+    const auto rho0 = f.scalars.find("rhoPrev");
+    const bool hasU0 = U0 != f.vectors.end(), hasRho0 = rho0 != f.scalars.end();
+    if (hasU0 != hasRho0)
+        throw FatalError((options_.caseDir / startName_ / "lagrangian/fluid").string() + ": field '"
+                         + (hasU0 ? "rhoPrev" : "Uprev") + "' is missing (Verlet's previous state "
+                         "is Uprev and rhoPrev together)");
+    if (!hasU0) return false;
+    std::vector<rvec> u(U0->second.size());
+    std::vector<real> r(rho0->second.size());
+    for (std::size_t i = 0; i < u.size(); ++i) u[i] = rvec(U0->second[i]);
+    for (std::size_t i = 0; i < r.size(); ++i) r[i] = real(rho0->second[i]);
+    return backend_->uploadPrevious(ids, u, r);
+}
+
+void TimeLoop::readFunctionObjects(const ArgList& args)
+{
+    if (!options_.functionObjects || args.found("noFunctionObjects")) return;
+    FunctionObjectContext context{options_.functionObjectDir.empty() ? options_.caseDir : options_.functionObjectDir,
+                                  startName_, scene_.dimension, scene_.lower, scene_.upper, scene_.periodic};
+    context.sumOverRanks = options_.sumOverRanks;
+    context.writesTables = options_.writesTables && !dryRun_;
+    functions_ = sphFoam::readFunctionObjects(time_.controlDict(), context);
+}
+
+io::TimeInfo TimeLoop::timeInfo(double t, long index) const
+{
+    return io::TimeInfo{t, index, time_.deltaT(), time_.deltaT0()};
+}
+
+void TimeLoop::trip(const std::string& what)
+{
+    std::cout << "\nRun-time guard tripped at time " << time_.timeName() << ", step " << time_.timeIndex() << std::endl;
+    writer_.wait();
+    files_->write(lastGood_, time_.timeName(lastGoodTime_), timeInfo(lastGoodTime_, lastGoodIndex_),
+                  time_.writePrecision(), false, {});
+    throw RunTimeGuardError("at time " + time_.timeName() + " (step " + std::to_string(time_.timeIndex()) + "): " + what
+                            + "\nThe last good state (time " + time_.timeName(lastGoodTime_)
+                            + ") is kept as a time folder; restart from it with a smaller CFL or deltaT.");
+}
+
+void TimeLoop::checkState()
+{
+    const HostTimer timer{summary_.hostSeconds};
+    backend_->download(current_);
+    const std::string problem = guards_.check(current_, scene_.rho0, scene_.lower, scene_.upper,
+                                              scene_.periodic.data(), scene_.dimension);
+    if (!problem.empty()) trip(problem);
+    lastGood_ = current_;
+    lastGoodTime_ = time_.value();
+    lastGoodIndex_ = time_.timeIndex();
+}
+
+void TimeLoop::write()
+{
+    checkState();
+    const HostTimer timer{summary_.hostSeconds};
+    const std::string name = time_.timeName();
+    PreviousState previous;
+    if (integrator_->usesPreviousState() && !backend_->downloadPrevious(previous.U, previous.rho))
+        previous = PreviousState();
+    writer_.submit([this, state = current_, name, info = timeInfo(time_.value(), time_.timeIndex()),
+                    precision = time_.writePrecision(), purge = time_.recordWrite(name),
+                    previous = std::move(previous)]() { files_->write(state, name, info, precision, true, purge, previous); });
+}
+
+double TimeLoop::chooseDeltaT(const StepLimits& limits)
+{
+    // dtModel: the laminar viscosity's bound (1e300: none).
+    const double dt = time_.adjustTimeStep()
+                    ? stableTimeStep(limits, scene_.h(), scene_.cs, scene_.CFL, scene_.modelTimeStep())
+                    : time_.controlDict().get<double>("deltaT");
+    if (!(dt > 0 && dt < 1e300)) trip("time step " + std::to_string(dt) + ": non-finite accelerations");
+    if (firstDeltaT_ == 0) firstDeltaT_ = dt;
+    if (time_.adjustTimeStep())
+    {
+        const std::string collapse = guards_.checkDeltaT(dt, firstDeltaT_);
+        if (!collapse.empty()) trip(collapse);
+    }
+    time_.setDeltaT(dt);
+    return time_.deltaT();
+}
+
+bool TimeLoop::runFunctionObjects()
+{
+    const HostTimer timer{summary_.hostSeconds};
+    bool downloaded = false;
+    for (auto& f : functions_)
+    {
+        if (!f->due(time_.value())) continue;
+        if (!downloaded) { backend_->download(sampled_); downloaded = true; }
+        f->sample(time_.value(), sampled_);
+    }
+    bool stop = false;
+    for (auto& f : functions_)
+        if (f->stopRequested())
+        {
+            std::cout << f->reason() << std::endl;
+            stop = true;
+            break;
+        }
+    // Every rank of a parallel run stops at the same step (their samples are
+    // reduced over the ranks, so they agree; this makes it certain).
+    if (!functions_.empty() && options_.maxOverRanks) stop = options_.maxOverRanks(stop ? 1.0 : 0.0) > 0;
+    return stop;
+}
+
+void TimeLoop::step()
+{
+    // By the global step index (restored on restart), so that a restarted run
+    // reorders at the same steps as one that went through.
+    if (time_.timeIndex() > 0 && time_.timeIndex() % scene_.reorderInterval == 0) backend_->reorder();
+    backend_->beginStep();
+    // A fixed dt needs no limits: they are read (a wait on the device for the
+    // CUDA back end) only every guard interval, for the log.
+    const bool readLimits = time_.adjustTimeStep() || backend_->needsStepLimits() || summary_.steps % guards_.interval == 0;
+    const StepLimits limits =
+        integrator_->advance(*backend_, [this](const StepLimits& l) { return chooseDeltaT(l); }, readLimits);
+    if (readLimits) lastLimits_ = limits;
+    if (time_.value() < scene_.relaxDuration) backend_->scaleVelocity(std::exp(-time_.deltaT() / scene_.relaxTimeScale));
+    ++time_;
+    ++summary_.steps;
+    summary_.pairs += limits.pairs;
+}
+
+void TimeLoop::logProgress(double now)
+{
+    const double rate = double(summary_.steps - lastLogStep_) / std::max(now - lastLog_, 1e-9);
+    const double simRate = (time_.value() - time_.startTime()) / std::max(now - loopStart_, 1e-9);
+    const double eta = simRate > 0 ? (time_.endTime() - time_.value()) / simRate : 0;
+    std::cout << "Time = " << time_.timeName() << "  deltaT = " << std::setprecision(4) << time_.deltaT()
+              << "  steps/s = " << std::setprecision(3) << rate << "  max|U| = " << lastLimits_.maxSpeed << "  ETA "
+              << std::fixed << std::setprecision(0) << eta << " s" << std::defaultfloat << std::setprecision(6)
+              << std::endl;
+    if (const std::size_t out = backend_->countOutside())
+        std::cout << "    warning: " << out << " fluid particles outside the domain" << std::endl;
+    lastLog_ = now;
+    lastLogStep_ = summary_.steps;
+}
+
+RunSummary TimeLoop::run()
+{
+    if (dryRun_)
+    {
+        std::cout << "-dry-run: case read and checked; nothing run or written" << std::endl;
+        return summary_;
+    }
+    files_ = std::make_unique<StateWriter>(options_.caseDir, time_.value(),
+                                           time_.binary() ? io::StreamFormat::binary : io::StreamFormat::ascii,
+                                           boundary_, scene_.hasInlet);
+    runFunctionObjects();
+
+    const double logInterval = time_.controlDict().getOrDefault<double>("logInterval", 5.0);
+    loopStart_ = lastLog_ = elapsedClockTime();
+    summary_.hostSeconds = 0;   // the time loop's share only (not the start's function objects)
+    std::cout << "Starting time loop\n" << std::endl;
+    std::signal(SIGINT, onStopSignal);
+    std::signal(SIGTERM, onStopSignal);
+    while (time_.running())
+    {
+        step();
+        const double now = elapsedClockTime();
+        if (now - lastLog_ >= logInterval || !time_.running()) logProgress(now);
+
+        const bool stop = runFunctionObjects();
+        const bool signalled = stopSignal != 0;
+        if (signalled)
+            std::cout << "\nCaught signal " << int(stopSignal) << ": writing time " << time_.timeName()
+                      << " and stopping" << std::endl;
+        if (time_.writeTime() || stop || signalled)
+        {
+            write();
+            backend_->written();
+            time_.readIfModified();
+        }
+        else if (summary_.steps % guards_.interval == 0)
+            checkState();
+        if (stop || signalled) break;
+    }
+    {
+        const HostTimer timer{summary_.hostSeconds};
+        // The functions that summarise over their samples write it now.
+        for (auto& f : functions_) f->end();
+        writer_.wait();   // the last write on disk before the run reports
+    }
+    summary_.pairs += backend_->takeUnreportedPairs();
+    summary_.loopSeconds = elapsedClockTime() - loopStart_;
+    report();
+    return summary_;
+}
+
+void TimeLoop::report() const
+{
+    std::cout << "\nSteps " << summary_.steps << ", pair interactions " << summary_.pairs << " in "
+              << summary_.loopSeconds << " s: " << std::setprecision(4) << summary_.gpips() << " GPIPS" << std::endl;
+    std::cout << "    of which output, guard checks and function objects " << std::setprecision(6)
+              << summary_.hostSeconds << " s; stepping alone " << summary_.loopSeconds - summary_.hostSeconds
+              << " s: " << std::setprecision(4) << summary_.steppingGpips() << " GPIPS" << std::endl;
+}
+} // namespace sphFoam
