@@ -215,105 +215,128 @@ void printDesign(std::ostream& os, const ChannelDesign& d)
     os.flush();
 }
 
-std::string designDictText(const ChannelDesign& d)
+namespace
+{
+//- "key value; // comment" lines of the design dictionary, aligned.
+struct DesignLines
+{
+    std::ostream& os;
+
+    void line(const std::string& k, const std::string& v, const std::string& comment) const
+    {
+        std::string kv = k + std::string(k.size() < 16 ? 16 - k.size() : 1, ' ') + v + ";";
+        if (kv.size() < 40) kv += std::string(40 - kv.size(), ' ');
+        os << kv << " // " << comment << "\n";
+    }
+    void num(const std::string& k, double v, const std::string& comment) const { line(k, exact(v), comment); }
+    void count(const std::string& k, long v, const std::string& comment) const { line(k, std::to_string(v), comment); }
+};
+
+void writeInputs(const DesignLines& o, const DesignInputs& in)
+{
+    o.os << "\n// Inputs\n";
+    o.num("q", in.q, "discharge per unit width (m^2/s)");
+    o.num("S0", in.S0, "bed slope (-)");
+    o.line("roughnessLaw", roughnessLawName(in.roughnessLaw), "ks <-> n form (Eq. 15)");
+    o.line("calibration", in.calibration.name, "Ce and Calpha law used");
+    if (in.width > 0) o.num("width", in.width, "channel width B (m), 3-D");
+    o.line("roughnessInput", in.n ? "n" : "ks", "which roughness was given");
+}
+
+void writeHydraulics(const DesignLines& o, const ChannelDesign& d)
+{
+    o.os << "\n// Hydraulics\n";
+    o.num("H", d.H, "normal depth (m), Eq. 11");
+    o.num("Rh", d.Rh, "hydraulic radius (m), Eq. 10");
+    o.num("V", d.V, "mean velocity q/H (m/s)");
+    o.num("vstar", d.vstar, "friction velocity (m/s), Eq. 10");
+    o.num("Fr", d.Fr, "Froude number V/sqrt(g H) (-)");
+    o.num("n", d.n, "Manning n (s/m^(1/3))");
+    o.num("ks", d.ks, "Nikuradse roughness (m), Eq. 15");
+    // Gravity tilted by the slope for a streamwise-periodic channel (doc/physics.md §7.2):
+    // g (g sin(theta), 0, -g cos(theta)), tan(theta) = S0; the bed is the plane z = 0.
+    const double theta = std::atan(d.inputs.S0);
+    o.line("gChannel", "(" + exact(gravity * std::sin(theta)) + " 0 " + exact(-gravity * std::cos(theta)) + ")",
+           "tilted gravity for constant/g (m/s^2)");
+}
+
+void writeDiscretisation(const DesignLines& o, const ChannelDesign& d)
+{
+    o.os << "\n// Discretisation\n";
+    o.num("alpha", d.alpha, "artificial viscosity coefficient (-), Eq. 3");
+    o.num("Calpha", d.Calpha, "Calpha (-), Eq. 29");
+    o.num("Da", d.Da, "discretisation number dx/H (-), Eq. 18");
+    o.num("dx", d.dx, "fluid particle spacing (m)");
+    o.num("dxc", d.dxc, "boundary particle spacing 0.4 dx (m)");
+    // For blockParticlesDict: a fluid box from z = dx/2 to H + dx/2 holds a whole
+    // number of layers whose volume depth is H, the first layer at r0 = dx above the bed.
+    o.num("fluidBottom", 0.5 * d.dx, "fluid box bottom dx/2 (m)");
+    o.num("fluidTop", d.H + 0.5 * d.dx, "fluid box top H + dx/2 (m)");
+    // The domain box for blockParticlesDict, so that any design builds: below
+    // the bed the largest kernel support (3 h), above it head room of 1.6 H over
+    // the normal depth (1.5 m at the tutorials' H = 0.577 m); for an inflow
+    // channel upstream the inlet's buffer (ceil(3 h/dx) + 2 columns) and
+    // downstream of x = length the interaction radius (3 h), each with 2 dx more.
+    const double h = d.inputs.run.hdx * d.dx;
+    const double support = 3 * h;
+    const long bufferColumns = long(std::ceil(support / d.dx - 1e-9)) + 2;
+    o.num("domainBottom", -support, "domain box bottom, 3 h below the bed (m)");
+    o.num("domainTop", 2.6 * d.H, "domain box top, 2.6 H: head room 1.6 H above the surface (m)");
+    o.num("domainUpstream", -double(bufferColumns + 2) * d.dx,
+          "inflow channel: domain start, the inlet's buffer of " + std::to_string(bufferColumns) + " columns + 2 dx (m)");
+    o.num("domainDownstream", d.run.length + support + 2 * d.dx,
+          "inflow channel: domain end, length + 3 h + 2 dx past the outlet (m)");
+}
+
+void writeProfileAndFriction(const DesignLines& o, const ChannelDesign& d)
+{
+    o.os << "\n// Velocity profile v(z) = a ln(z/ks) + b, Eq. 19\n";
+    o.num("a", d.a, "profile slope (m/s), Eq. 28");
+    o.num("b", d.b, "profile intercept (m/s), Eq. 22");
+    o.os << "\n// Boundary friction\n";
+    o.num("Ce", d.Ce, "effective distance / dx (-), Eq. 24");
+    o.num("de", d.de, "effective distance Ce dx (m), Eq. 24");
+    o.num("Crough", d.Crough, "roughness coefficient (-), Eq. 25");
+}
+
+void writeRunEstimate(const DesignLines& o, const ChannelDesign& d)
 {
     const DesignInputs& in = d.inputs;
-    const Calibration& c = in.calibration;
+    const RunEstimate& r = d.run;
+    o.os << "\n// Periodic channel run (estimate)\n";
+    o.num("hdx", in.run.hdx, "smoothing length / dx (-)");
+    o.num("h", r.h, "smoothing length (m)");
+    o.num("cs", r.cs, "sound speed " + exact(in.run.csFactor) + " V (m/s)");
+    o.num("CFL", in.run.CFL, "Courant number (-)");
+    o.num("dt", r.dt, "time step CFL h/cs (s)");
+    o.num("length", r.length, "periodic length nx dx (m)");
+    o.count("nx", r.nx, "particles along the channel (-)");
+    if (in.width > 0) o.count("ny", r.ny, "particles across the channel (-)");
+    o.count("nz", r.nz, "particles over the depth (-)");
+    o.num("nParticles", r.nParticles, "fluid particles (-)");
+    o.num("nutMax", r.nutMax, "turbulent viscosity at mid-depth (m^2/s), Eq. 21");
+    o.num("settlingTime", r.settlingTime, "time to settle (s)");
+    o.num("nSteps", r.nSteps, "time steps to settle (-)");
+}
+} // namespace
+
+std::string designDictText(const ChannelDesign& d)
+{
+    const Calibration& c = d.inputs.calibration;
     std::ostringstream os;
-    Dictionary header = foamFileHeader("dictionary", "channelDesign", "system");
-    os << header.toString() << "\n";
+    os << foamFileHeader("dictionary", "channelDesign", "system").toString() << "\n";
     os << "// Design of an open-channel SPH run (the paper's Fig. 9), written by channelDesign\n"
           "// from system/channelDesignDict: edit that file and rerun channelDesign.\n"
           "// Use it from another dictionary by   #include \"channelDesign\"   then $dx, $Crough, $H ...\n"
           "// Calibration: "
        << c.name << (c.file.empty() ? "" : " (" + c.file + ")") << "; source: " << c.source << "\n";
     for (const std::string& w : d.warnings) os << "// Warning: " << w << "\n";
-
-    const auto line = [&](const std::string& k, const std::string& v, const std::string& comment) {
-        std::string kv = k + std::string(k.size() < 16 ? 16 - k.size() : 1, ' ') + v + ";";
-        if (kv.size() < 40) kv += std::string(40 - kv.size(), ' ');
-        os << kv << " // " << comment << "\n";
-    };
-    const auto num = [&](const std::string& k, double v, const std::string& comment) { line(k, exact(v), comment); };
-    const auto count = [&](const std::string& k, long v, const std::string& comment) {
-        line(k, std::to_string(v), comment);
-    };
-
-    os << "\n// Inputs\n";
-    num("q", in.q, "discharge per unit width (m^2/s)");
-    num("S0", in.S0, "bed slope (-)");
-    line("roughnessLaw", roughnessLawName(in.roughnessLaw), "ks <-> n form (Eq. 15)");
-    line("calibration", c.name, "Ce and Calpha law used");
-    if (in.width > 0) num("width", in.width, "channel width B (m), 3-D");
-    line("roughnessInput", in.n ? "n" : "ks", "which roughness was given");
-
-    os << "\n// Hydraulics\n";
-    num("H", d.H, "normal depth (m), Eq. 11");
-    num("Rh", d.Rh, "hydraulic radius (m), Eq. 10");
-    num("V", d.V, "mean velocity q/H (m/s)");
-    num("vstar", d.vstar, "friction velocity (m/s), Eq. 10");
-    num("Fr", d.Fr, "Froude number V/sqrt(g H) (-)");
-    num("n", d.n, "Manning n (s/m^(1/3))");
-    num("ks", d.ks, "Nikuradse roughness (m), Eq. 15");
-    {
-        // Gravity tilted by the slope for a streamwise-periodic channel (doc/physics.md §7.2):
-        // g (g sin(theta), 0, -g cos(theta)), tan(theta) = S0; the bed is the plane z = 0.
-        const double theta = std::atan(in.S0);
-        line("gChannel", "(" + exact(gravity * std::sin(theta)) + " 0 " + exact(-gravity * std::cos(theta)) + ")",
-             "tilted gravity for constant/g (m/s^2)");
-    }
-
-    os << "\n// Discretisation\n";
-    num("alpha", d.alpha, "artificial viscosity coefficient (-), Eq. 3");
-    num("Calpha", d.Calpha, "Calpha (-), Eq. 29");
-    num("Da", d.Da, "discretisation number dx/H (-), Eq. 18");
-    num("dx", d.dx, "fluid particle spacing (m)");
-    num("dxc", d.dxc, "boundary particle spacing 0.4 dx (m)");
-    // For blockParticlesDict: a fluid box from z = dx/2 to H + dx/2 holds a whole
-    // number of layers whose volume depth is H, the first layer at r0 = dx above the bed.
-    num("fluidBottom", 0.5 * d.dx, "fluid box bottom dx/2 (m)");
-    num("fluidTop", d.H + 0.5 * d.dx, "fluid box top H + dx/2 (m)");
-    // The domain box for blockParticlesDict, so that any design builds: below
-    // the bed the largest kernel support (3 h), above it head room of 1.6 H over
-    // the normal depth (1.5 m at the tutorials' H = 0.577 m); for an inflow
-    // channel upstream the inlet's buffer (ceil(3 h/dx) + 2 columns) and
-    // downstream of x = length the interaction radius (3 h), each with 2 dx more.
-    {
-        const double h = in.run.hdx * d.dx;
-        const double support = 3 * h;
-        const long bufferColumns = long(std::ceil(support / d.dx - 1e-9)) + 2;
-        num("domainBottom", -support, "domain box bottom, 3 h below the bed (m)");
-        num("domainTop", 2.6 * d.H, "domain box top, 2.6 H: head room 1.6 H above the surface (m)");
-        num("domainUpstream", -double(bufferColumns + 2) * d.dx,
-            "inflow channel: domain start, the inlet's buffer of " + std::to_string(bufferColumns) + " columns + 2 dx (m)");
-        num("domainDownstream", d.run.length + support + 2 * d.dx,
-            "inflow channel: domain end, length + 3 h + 2 dx past the outlet (m)");
-    }
-
-    os << "\n// Velocity profile v(z) = a ln(z/ks) + b, Eq. 19\n";
-    num("a", d.a, "profile slope (m/s), Eq. 28");
-    num("b", d.b, "profile intercept (m/s), Eq. 22");
-
-    os << "\n// Boundary friction\n";
-    num("Ce", d.Ce, "effective distance / dx (-), Eq. 24");
-    num("de", d.de, "effective distance Ce dx (m), Eq. 24");
-    num("Crough", d.Crough, "roughness coefficient (-), Eq. 25");
-
-    const RunEstimate& r = d.run;
-    os << "\n// Periodic channel run (estimate)\n";
-    num("hdx", in.run.hdx, "smoothing length / dx (-)");
-    num("h", r.h, "smoothing length (m)");
-    num("cs", r.cs, "sound speed " + exact(in.run.csFactor) + " V (m/s)");
-    num("CFL", in.run.CFL, "Courant number (-)");
-    num("dt", r.dt, "time step CFL h/cs (s)");
-    num("length", r.length, "periodic length nx dx (m)");
-    count("nx", r.nx, "particles along the channel (-)");
-    if (in.width > 0) count("ny", r.ny, "particles across the channel (-)");
-    count("nz", r.nz, "particles over the depth (-)");
-    num("nParticles", r.nParticles, "fluid particles (-)");
-    num("nutMax", r.nutMax, "turbulent viscosity at mid-depth (m^2/s), Eq. 21");
-    num("settlingTime", r.settlingTime, "time to settle (s)");
-    num("nSteps", r.nSteps, "time steps to settle (-)");
+    const DesignLines o{os};
+    writeInputs(o, d.inputs);
+    writeHydraulics(o, d);
+    writeDiscretisation(o, d);
+    writeProfileAndFriction(o, d);
+    writeRunEstimate(o, d);
     os << "\n// ************************************************************************* //\n";
     return os.str();
 }

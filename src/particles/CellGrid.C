@@ -22,6 +22,43 @@ std::string str(double v)
     os << v;
     return os.str();
 }
+
+//- Cells along axis a of length L: as many as fit with a size >= radius
+//  (at least one; at least 3 along a periodic axis, else FatalError).
+long long cellsAlong(int a, double L, double radius, bool periodic)
+{
+    double nFloor = std::floor(L/radius);
+    if (nFloor > double(INT_MAX/4))
+    {
+        throw FatalError(std::string("CellGrid: ") + str(nFloor) + " cells along " + axisName(a)
+                         + " (length " + str(L) + " / radius " + str(radius)
+                         + "): too many; enlarge the radius or shrink the box");
+    }
+    long long n = (long long)nFloor;
+    // Round-off in L/radius must not give cells smaller than the radius.
+    while (n > 1 && L/double(n) < radius)
+    {
+        --n;
+    }
+
+    if (periodic)
+    {
+        if (n < 3)
+        {
+            throw FatalError(std::string("CellGrid: periodic axis ") + axisName(a) + " has period "
+                             + str(L) + ", which holds only " + std::to_string(n)
+                             + " cell(s) of size >= the interaction radius " + str(radius)
+                             + "; at least 3 are needed (otherwise a neighbour would be found"
+                             + " twice, through two periodic images): lengthen the period to"
+                             + " at least 3 radii");
+        }
+    }
+    if (n < 1)
+    {
+        n = 1;
+    }
+    return n;
+}
 } // namespace
 
 CellGrid::CellGrid()
@@ -90,36 +127,7 @@ CellGrid::CellGrid(const dvec& lower, const dvec& upper, double radius, int dime
         const double L = hi_[a] - lo_[a];
         L_[a] = L;
 
-        double nFloor = std::floor(L/radius);
-        if (nFloor > double(INT_MAX/4))
-        {
-            throw FatalError(std::string("CellGrid: ") + str(nFloor) + " cells along " + axisName(a)
-                             + " (length " + str(L) + " / radius " + str(radius)
-                             + "): too many; enlarge the radius or shrink the box");
-        }
-        long long n = (long long)nFloor;
-        // Round-off in L/radius must not give cells smaller than the radius.
-        while (n > 1 && L/double(n) < radius)
-        {
-            --n;
-        }
-
-        if (periodic_[a])
-        {
-            if (n < 3)
-            {
-                throw FatalError(std::string("CellGrid: periodic axis ") + axisName(a) + " has period "
-                                 + str(L) + ", which holds only " + std::to_string(n)
-                                 + " cell(s) of size >= the interaction radius " + str(radius)
-                                 + "; at least 3 are needed (otherwise a neighbour would be found"
-                                 + " twice, through two periodic images): lengthen the period to"
-                                 + " at least 3 radii");
-            }
-        }
-        if (n < 1)
-        {
-            n = 1;
-        }
+        const long long n = cellsAlong(a, L, radius, periodic_[a]);
         n_[a] = int(n);
         nd_[a] = double(n);
         if (n == 1)

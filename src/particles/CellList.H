@@ -59,10 +59,12 @@ struct NeighbourRow
 //  merged along x): visit(const NeighbourRow&). The core of the cell-list
 //  search; pure cell arithmetic, SPH_HD, so a device kernel can run it over
 //  device arrays (cellStart of the grid, size nCells+1).
+//  Long because it is the CUDA pair kernel's neighbour walk, kept whole: its
+//  register count and timings were measured on it as it stands, and a split
+//  needs a GPU to show that nvcc still keeps the ranges in registers.
 template<class Visit>
 SPH_HD void forEachNeighbourRow(const CellGrid& g, const int* cellStart, const int c[3], Visit&& visit)
 {
-
     // Along x: one merged range, or two when a periodic wrap splits the row.
     int xb[2], xe[2], xw[2] = {0, 0};
     double xs[2];

@@ -111,11 +111,11 @@ std::string entryText(const Dictionary& d, const std::string& key, const std::st
     }
     return e->tokens()[0].text;
 }
-} // namespace
 
-FoamHeader readFoamHeader(const std::string& text, const std::string& fileName)
+//- Where the FoamFile { ... } block that starts at start ends (one past its
+//  '}'; strings skipped).
+std::size_t headerBlockEnd(const std::string& text, std::size_t start, const std::string& fileName)
 {
-    const std::size_t start = skipSpace(text, 0);
     const std::string key = "FoamFile";
     if (text.compare(start, key.size(), key) != 0)
     {
@@ -127,9 +127,7 @@ FoamHeader readFoamHeader(const std::string& text, const std::string& fileName)
     {
         throw FatalIOError(fileName, lineOf(text, pos), "FoamFile", "bad header: expected '{'");
     }
-    // Find the matching closing brace (strings and comments skipped).
     int depth = 0;
-    std::size_t end = std::string::npos;
     while (pos < text.size())
     {
         pos = skipSpace(text, pos);
@@ -147,18 +145,41 @@ FoamHeader readFoamHeader(const std::string& text, const std::string& fileName)
             continue;
         }
         if (c == '{') ++depth;
-        if (c == '}' && --depth == 0)
-        {
-            end = pos + 1;
-            break;
-        }
+        if (c == '}' && --depth == 0) return pos + 1;
         ++pos;
     }
-    if (end == std::string::npos)
+    throw FatalIOError(fileName, lineOf(text, start), "FoamFile", "bad header: no closing '}' for the FoamFile header");
+}
+
+//- The binary layout of arch "LSB;label=32;scalar=64" (big-endian refused).
+void readArch(FoamHeader& h, const Dictionary& d, const std::string& fileName)
+{
+    const int archLine = d.lookupEntry("arch").line();
+    if (h.arch.find("MSB") != std::string::npos)
     {
-        throw FatalIOError(fileName, lineOf(text, start), "FoamFile",
-                           "bad header: no closing '}' for the FoamFile header");
+        throw FatalIOError(fileName, archLine, "arch",
+                           "big-endian (MSB) binary data is not supported, got '" + h.arch + "'");
     }
+    auto bits = [&](const std::string& what, int deflt) {
+        const std::size_t p = h.arch.find(what + "=");
+        if (p == std::string::npos) return deflt;
+        const int b = std::atoi(h.arch.c_str() + p + what.size() + 1);
+        if (b != 32 && b != 64)
+        {
+            throw FatalIOError(fileName, archLine, "arch",
+                               "expects " + what + "=32 or " + what + "=64, got '" + h.arch + "'");
+        }
+        return b;
+    };
+    h.labelBytes = bits("label", 32) / 8;
+    h.scalarBytes = bits("scalar", 64) / 8;
+}
+} // namespace
+
+FoamHeader readFoamHeader(const std::string& text, const std::string& fileName)
+{
+    const std::size_t start = skipSpace(text, 0);
+    const std::size_t end = headerBlockEnd(text, start, fileName);
 
     // Keep line numbers of the file: pad with the newlines before the header.
     const int startLine = lineOf(text, start);
@@ -186,29 +207,7 @@ FoamHeader readFoamHeader(const std::string& text, const std::string& fileName)
     h.location = entryText(d, "location", fileName, false);
     h.object = entryText(d, "object", fileName, false);
     h.arch = entryText(d, "arch", fileName, false);
-
-    if (h.format == StreamFormat::binary && !h.arch.empty())
-    {
-        const int archLine = d.lookupEntry("arch").line();
-        if (h.arch.find("MSB") != std::string::npos)
-        {
-            throw FatalIOError(fileName, archLine, "arch",
-                               "big-endian (MSB) binary data is not supported, got '" + h.arch + "'");
-        }
-        auto bits = [&](const std::string& what, int deflt) {
-            const std::size_t p = h.arch.find(what + "=");
-            if (p == std::string::npos) return deflt;
-            const int b = std::atoi(h.arch.c_str() + p + what.size() + 1);
-            if (b != 32 && b != 64)
-            {
-                throw FatalIOError(fileName, archLine, "arch",
-                                   "expects " + what + "=32 or " + what + "=64, got '" + h.arch + "'");
-            }
-            return b;
-        };
-        h.labelBytes = bits("label", 32) / 8;
-        h.scalarBytes = bits("scalar", 64) / 8;
-    }
+    if (h.format == StreamFormat::binary && !h.arch.empty()) readArch(h, d, fileName);
 
     h.bodyStart = end;
     h.bodyLine = lineOf(text, end);

@@ -98,6 +98,117 @@ std::vector<fs::path> existingProcessors(const fs::path& caseDir)
     std::sort(found.begin(), found.end());
     return found;
 }
+//- One time of the case into each processor's (temporary) folder.
+void writeTime(const fs::path& caseDir, const io::TimeDir& time, const std::vector<fs::path>& tmp,
+               const io::FieldSet& fluid, const std::vector<std::vector<std::size_t>>& rows, const CopyFormat& format)
+{
+    const std::string& name = time.name;
+    const io::FieldSet boundary = io::readCloud(caseDir, name, "boundary");
+    for (const std::string& cloud : io::listClouds(caseDir, name))
+        if (cloud != "fluid" && cloud != "boundary")
+            std::cout << "    note: cloud " << cloud << " of time " << name << " is not decomposed\n";
+    const io::TimeInfo info = timeInfoOrName(caseDir, time);
+    std::cout << "Time " << name << ":";
+    for (std::size_t p = 0; p < tmp.size(); ++p)
+    {
+        const io::CloudMap clouds{{"fluid", selectRows(fluid, rows[p])}, {"boundary", boundary}};
+        io::writeTimeFolder(tmp[p], name, info, clouds, format.format, format.precision);
+        std::cout << " " << rows[p].size();
+    }
+    std::cout << " fluid particles, " << boundary.size() << " boundary particles on each" << std::endl;
+}
+
+//- Every selected time into hidden temporaries, renamed into place once all
+//  are complete (-force: the existing processor folders removed just before);
+//  on any error the temporaries go and nothing half-written is left.
+void writeProcessors(const fs::path& caseDir, const Decomposition& d, const std::vector<io::TimeDir>& times,
+                     io::FieldSet fluid, std::vector<std::vector<std::size_t>> rows, const CopyFormat& format,
+                     const std::vector<fs::path>& existing, bool force)
+{
+    std::error_code ec;
+    const std::string pid = std::to_string(::getpid());
+    std::vector<fs::path> tmp(d.numberOfSubdomains);
+    for (int p = 0; p < d.numberOfSubdomains; ++p) tmp[p] = caseDir / ("." + processorDirName(p) + ".tmp-" + pid);
+    std::vector<fs::path> renamed;
+    try
+    {
+        for (int p = 0; p < d.numberOfSubdomains; ++p)
+        {
+            fs::remove_all(tmp[p], ec);
+            fs::create_directories(tmp[p], ec);
+            if (ec) throw FatalError("cannot create " + tmp[p].string() + ": " + ec.message());
+            copyFolder(caseDir / "system", tmp[p] / "system");
+            copyFolder(caseDir / "constant", tmp[p] / "constant");
+            io::writeFileAtomic(tmp[p] / "constant" / "decomposition", d.dictionaryText());
+        }
+        for (std::size_t t = 0; t < times.size(); ++t)
+        {
+            if (t > 0)
+            {
+                fluid = io::readCloud(caseDir, times[t].name, "fluid");
+                rows = rowsByOwner(d, fluid);
+            }
+            ensureIds(fluid, caseDir / times[t].name / "lagrangian" / "fluid");
+            writeTime(caseDir, times[t], tmp, fluid, rows, format);
+        }
+        if (force)
+            for (const auto& old : existing)
+            {
+                fs::remove_all(old, ec);
+                if (ec) throw FatalError("-force: cannot remove " + old.string() + ": " + ec.message());
+            }
+        for (int p = 0; p < d.numberOfSubdomains; ++p)
+        {
+            fs::rename(tmp[p], caseDir / processorDirName(p), ec);
+            if (ec)
+                throw FatalError("cannot rename " + tmp[p].string() + " to " + processorDirName(p) + ": " + ec.message());
+            renamed.push_back(caseDir / processorDirName(p));
+        }
+    }
+    catch (...)
+    {
+        for (const auto& t : tmp) fs::remove_all(t, ec);
+        for (const auto& r : renamed) fs::remove_all(r, ec);
+        throw;
+    }
+}
+
+int decompose(const ArgList& args)
+{
+    const fs::path caseDir = args.caseDir();
+    const fs::path dictFile = caseDir / "system" / "decomposeParDict";
+    std::error_code ec;
+    if (!fs::is_regular_file(dictFile, ec))
+        throw FatalError("cannot find " + dictFile.string()
+                         + ": copy etc/caseDicts/decomposeParDict into system/ and set numberOfSubdomains");
+    const Dictionary dict = Dictionary::read(dictFile);
+    const SceneParameters scene = SceneParameters::read(caseDir);
+    const CopyFormat format = copyFormat(caseDir);
+    const std::vector<io::TimeDir> times = selectedTimes(args, caseDir, true);
+
+    const std::vector<fs::path> existing = existingProcessors(caseDir);
+    if (!existing.empty() && !args.found("force") && !args.dryRun())
+        throw FatalError("case " + caseDir.string() + " is already decomposed (" + existing.front().filename().string()
+                         + (existing.size() > 1 ? " and " + std::to_string(existing.size() - 1) + " more" : "")
+                         + "): remove the processor* folders or run decomposePar -force");
+    if (!existing.empty() && args.dryRun())
+        std::cout << "Note: the case is already decomposed (" << existing.size() << " processor* folders)\n";
+
+    // The boxes come from the first selected time; later times follow them.
+    io::FieldSet fluid = io::readCloud(caseDir, times.front().name, "fluid");
+    const Decomposition d = Decomposition::fromDict(dict, scene, positionsOf(fluid));
+    std::vector<std::vector<std::size_t>> rows = rowsByOwner(d, fluid);
+    printTable(d, rows, times.front().name);
+    refuseEmpty(rows, dict);
+    if (args.dryRun())
+    {
+        std::cout << "-dry-run: nothing written" << std::endl;
+        return 0;
+    }
+    writeProcessors(caseDir, d, times, std::move(fluid), std::move(rows), format, existing, args.found("force"));
+    std::cout << "\nWrote processor0 to " << processorDirName(d.numberOfSubdomains - 1) << std::endl;
+    return 0;
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -109,104 +220,5 @@ int main(int argc, char** argv)
             args.addTimeOptions();
             args.addBoolOption("force", "remove existing processor* folders first");
         },
-        [](const ArgList& args) {
-            const fs::path caseDir = args.caseDir();
-            const fs::path dictFile = caseDir / "system" / "decomposeParDict";
-            std::error_code ec;
-            if (!fs::is_regular_file(dictFile, ec))
-                throw FatalError("cannot find " + dictFile.string()
-                                 + ": copy etc/caseDicts/decomposeParDict into system/ and set numberOfSubdomains");
-            const Dictionary dict = Dictionary::read(dictFile);
-            const SceneParameters scene = SceneParameters::read(caseDir);
-            const CopyFormat format = copyFormat(caseDir);
-            const std::vector<io::TimeDir> times = selectedTimes(args, caseDir, true);
-
-            const std::vector<fs::path> existing = existingProcessors(caseDir);
-            if (!existing.empty() && !args.found("force") && !args.dryRun())
-                throw FatalError("case " + caseDir.string() + " is already decomposed (" + existing.front().filename().string()
-                                 + (existing.size() > 1 ? " and " + std::to_string(existing.size() - 1) + " more" : "")
-                                 + "): remove the processor* folders or run decomposePar -force");
-
-            if (!existing.empty() && args.dryRun())
-                std::cout << "Note: the case is already decomposed (" << existing.size() << " processor* folders)\n";
-
-            // The boxes come from the first selected time; later times follow them.
-            io::FieldSet fluid = io::readCloud(caseDir, times.front().name, "fluid");
-            const Decomposition d = Decomposition::fromDict(dict, scene, positionsOf(fluid));
-            std::vector<std::vector<std::size_t>> rows = rowsByOwner(d, fluid);
-            printTable(d, rows, times.front().name);
-            refuseEmpty(rows, dict);
-            if (args.dryRun())
-            {
-                std::cout << "-dry-run: nothing written" << std::endl;
-                return 0;
-            }
-
-            // Hidden temporaries first; renamed into place once all are complete.
-            const std::string pid = std::to_string(::getpid());
-            std::vector<fs::path> tmp(d.numberOfSubdomains);
-            for (int p = 0; p < d.numberOfSubdomains; ++p)
-                tmp[p] = caseDir / ("." + processorDirName(p) + ".tmp-" + pid);
-            std::vector<fs::path> renamed;
-            auto removeTemporaries = [&]() {
-                for (const auto& t : tmp) fs::remove_all(t, ec);
-                for (const auto& r : renamed) fs::remove_all(r, ec);
-            };
-            try
-            {
-                for (int p = 0; p < d.numberOfSubdomains; ++p)
-                {
-                    fs::remove_all(tmp[p], ec);
-                    fs::create_directories(tmp[p], ec);
-                    if (ec) throw FatalError("cannot create " + tmp[p].string() + ": " + ec.message());
-                    copyFolder(caseDir / "system", tmp[p] / "system");
-                    copyFolder(caseDir / "constant", tmp[p] / "constant");
-                    io::writeFileAtomic(tmp[p] / "constant" / "decomposition", d.dictionaryText());
-                }
-                for (std::size_t t = 0; t < times.size(); ++t)
-                {
-                    const std::string& name = times[t].name;
-                    if (t > 0)
-                    {
-                        fluid = io::readCloud(caseDir, name, "fluid");
-                        rows = rowsByOwner(d, fluid);
-                    }
-                    ensureIds(fluid, caseDir / name / "lagrangian" / "fluid");
-                    const io::FieldSet boundary = io::readCloud(caseDir, name, "boundary");
-                    for (const std::string& cloud : io::listClouds(caseDir, name))
-                        if (cloud != "fluid" && cloud != "boundary")
-                            std::cout << "    note: cloud " << cloud << " of time " << name << " is not decomposed\n";
-                    const io::TimeInfo info = timeInfoOrName(caseDir, times[t]);
-                    std::cout << "Time " << name << ":";
-                    for (int p = 0; p < d.numberOfSubdomains; ++p)
-                    {
-                        const io::CloudMap clouds{{"fluid", selectRows(fluid, rows[p])}, {"boundary", boundary}};
-                        io::writeTimeFolder(tmp[p], name, info, clouds, format.format, format.precision);
-                        std::cout << " " << rows[p].size();
-                    }
-                    std::cout << " fluid particles, " << boundary.size() << " boundary particles on each" << std::endl;
-                }
-                if (args.found("force"))
-                    for (const auto& old : existing)
-                    {
-                        fs::remove_all(old, ec);
-                        if (ec) throw FatalError("-force: cannot remove " + old.string() + ": " + ec.message());
-                    }
-                for (int p = 0; p < d.numberOfSubdomains; ++p)
-                {
-                    fs::rename(tmp[p], caseDir / processorDirName(p), ec);
-                    if (ec)
-                        throw FatalError("cannot rename " + tmp[p].string() + " to " + processorDirName(p) + ": "
-                                         + ec.message());
-                    renamed.push_back(caseDir / processorDirName(p));
-                }
-            }
-            catch (...)
-            {
-                removeTemporaries();
-                throw;
-            }
-            std::cout << "\nWrote processor0 to " << processorDirName(d.numberOfSubdomains - 1) << std::endl;
-            return 0;
-        });
+        decompose);
 }
