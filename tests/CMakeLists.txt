@@ -48,6 +48,7 @@ add_dependencies(test_parallel blockParticles decomposePar reconstructPar)
 if(SPHFOAM_HAVE_CUDA)
   sphfoam_test_dir(gpu sphFoamBackends sphFoamCuda sphFoamIO)
   target_sources(test_gpu PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation/CaseRunner.C
+                                  ${CMAKE_CURRENT_SOURCE_DIR}/validation/RestartComparison.C
                                   ${CMAKE_CURRENT_SOURCE_DIR}/validation/RunComparison.C)
   add_dependencies(test_gpu sphFoam blockParticles decomposePar reconstructPar)
 endif()
@@ -67,6 +68,7 @@ add_dependencies(test_tutorials sphFoam blockParticles channelDesign postProcess
 # The option matrix: every integrator with every run option (README's table).
 sphfoam_test_dir(options sphFoamIO SERIAL)
 target_sources(test_options PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation/CaseRunner.C
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/validation/RestartComparison.C
                                     ${CMAKE_CURRENT_SOURCE_DIR}/validation/RunComparison.C)
 add_dependencies(test_options sphFoam blockParticles decomposePar reconstructPar)
 target_sources(test_stress PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation/CaseRunner.C)
@@ -76,3 +78,8 @@ add_dependencies(test_stress sphFoam blockParticles channelDesign)
 # mutation's text occurs once in its file): checked on every run, nothing built.
 add_test(NAME MutationList.everyMutationApplies COMMAND ${CMAKE_SOURCE_DIR}/tests/mutation/run -check)
 set_tests_properties(MutationList.everyMutationApplies PROPERTIES LABELS core)
+
+# The size limits of doc/design.md: no source file over 600 lines, no function
+# over 80 without its reason at its top. Nothing built.
+add_test(NAME SourceSizes.filesAndFunctionsWithinLimits COMMAND ${CMAKE_SOURCE_DIR}/tests/style/sourceSizes ${CMAKE_SOURCE_DIR})
+set_tests_properties(SourceSizes.filesAndFunctionsWithinLimits PROPERTIES LABELS core)

@@ -16,6 +16,7 @@
 //                   ranks (tvdRK3, symplectic) at the same sample, with the same
 //                   q and H within 0.5 %
 #include "../validation/CaseRunner.H"
+#include "../validation/RestartComparison.H"
 #include "../validation/RunComparison.H"
 
 #include "timeFolders/TimeFolderReader.H"
@@ -76,39 +77,12 @@ CloudSummary summarise(const CaseRunner& c, const std::string& time)
     return s;
 }
 
-std::string bytes(const fs::path& f) { return CaseRunner::readFile(f); }
-
-//- Two copies of a tutorial: one to 2T, one to T restarted to 2T; the same bytes.
+//- The shared restart check, one thread.
 void expectRestartBitForBit(const std::string& tutorial, const std::string& name, const std::string& T,
                             const std::string& twoT, const std::function<void(const CaseRunner&)>& prepare)
 {
     Threads threads("1");
-    CaseRunner a(tutorial, name + "A"), b(tutorial, name + "B");
-    for (const auto* c : {&a, &b})
-    {
-        c->setEntry("system/controlDict", "writeInterval", T);
-        prepare(*c);
-        ASSERT_EQ(c->run("blockParticles"), 0) << c->logTail("blockParticles");
-    }
-    a.setEntry("system/controlDict", "endTime", twoT);
-    ASSERT_EQ(a.run("sphFoam"), 0) << a.logTail("sphFoam");
-    b.setEntry("system/controlDict", "endTime", T);
-    ASSERT_EQ(b.run("sphFoam"), 0) << b.logTail("sphFoam");
-    b.setEntry("system/controlDict", "endTime", twoT);
-    ASSERT_EQ(b.run("sphFoam"), 0) << b.logTail("sphFoam");
-    EXPECT_NE(b.log("sphFoam").find("Reading particles from " + T + "/lagrangian"), std::string::npos);
-
-    const fs::path fa = a.dir() / twoT, fb = b.dir() / twoT;
-    int compared = 0;
-    for (const auto& e : fs::directory_iterator(fa / "lagrangian" / "fluid"))
-    {
-        const fs::path other = fb / "lagrangian" / "fluid" / e.path().filename();
-        ASSERT_TRUE(fs::exists(other)) << other;
-        EXPECT_TRUE(bytes(e.path()) == bytes(other)) << name << ": fluid field " << e.path().filename() << " differs";
-        ++compared;
-    }
-    EXPECT_GE(compared, 6);
-    EXPECT_EQ(bytes(fa / "uniform" / "time"), bytes(fb / "uniform" / "time"));
+    test::expectRestartBitForBit(tutorial, name, T, twoT, prepare);
 }
 
 class OptionMatrix : public ::testing::TestWithParam<const char*> {};

@@ -5,6 +5,7 @@
 //  - sphFoam killed with SIGKILL while it writes every step leaves only complete
 //    time folders (atomic writes), and the run restarts from the latest one.
 #include "CaseRunner.H"
+#include "RestartComparison.H"
 
 #include "timeFolders/TimeName.H"
 
@@ -20,15 +21,13 @@ namespace fs = std::filesystem;
 
 namespace
 {
-std::string bytes(const fs::path& f) { return test::CaseRunner::readFile(f); }
 
 void smallDamBreak(const test::CaseRunner& c)
 {
     c.setEntry("system/blockParticlesDict", "dx", "0.05");
     c.setEntry("system/blockParticlesDict", "dxc", "0.02");
     c.setEntry("constant/boundaryProperties", "    r0", "0.05");
-    // TVD-RK3: its whole state is in the time folder (Verlet's previous velocity
-    // is not, so a Verlet restart starts with an Euler step and is not bit for bit).
+    // TVD-RK3 here; every integrator's restart: OptionMatrix.restartBitForBit.
     c.setEntry("system/sphSchemes", "integrator", "tvdRK3");
 }
 
@@ -39,38 +38,12 @@ struct Threads
 };
 
 
-//- A run of a tutorial to 2T and one to T restarted to 2T (prepare: the case
-//  edits and the applications before sphFoam, for both) write the same bytes.
+//- The shared restart check (RestartComparison.H) with two threads.
 void expectRestartBitForBit(const std::string& tutorial, const std::string& name, const std::string& T,
                             const std::string& twoT, const std::function<void(const test::CaseRunner&)>& prepare)
 {
     Threads threads;
-    test::CaseRunner a(tutorial, name + "A"), b(tutorial, name + "B");
-    for (const auto* c : {&a, &b})
-    {
-        c->setEntry("system/controlDict", "writeInterval", T);
-        prepare(*c);
-    }
-    a.setEntry("system/controlDict", "endTime", twoT);
-    ASSERT_EQ(a.run("sphFoam"), 0) << a.logTail("sphFoam");
-    b.setEntry("system/controlDict", "endTime", T);
-    ASSERT_EQ(b.run("sphFoam"), 0) << b.logTail("sphFoam");
-    b.setEntry("system/controlDict", "endTime", twoT);
-    ASSERT_EQ(b.run("sphFoam"), 0) << b.logTail("sphFoam");   // startFrom latestTime: from T
-
-    const fs::path fa = a.dir() / twoT, fb = b.dir() / twoT;
-    ASSERT_TRUE(fs::exists(fa / "uniform" / "time"));
-    ASSERT_TRUE(fs::exists(fb / "uniform" / "time"));
-    int compared = 0;
-    for (const auto& e : fs::directory_iterator(fa / "lagrangian" / "fluid"))
-    {
-        const fs::path other = fb / "lagrangian" / "fluid" / e.path().filename();
-        ASSERT_TRUE(fs::exists(other)) << other;
-        EXPECT_TRUE(bytes(e.path()) == bytes(other)) << "fluid field " << e.path().filename() << " differs";
-        ++compared;
-    }
-    EXPECT_GE(compared, 5);
-    EXPECT_EQ(bytes(fa / "uniform" / "time"), bytes(fb / "uniform" / "time"));
+    test::expectRestartBitForBit(tutorial, name, T, twoT, prepare);
 }
 } // namespace
 
@@ -78,7 +51,6 @@ TEST(Restart, twoTEqualsTPlusRestartBitForBit)
 {
     expectRestartBitForBit("damBreak/damBreak2D", "restart", "0.1", "0.2", [](const test::CaseRunner& c) {
         smallDamBreak(c);
-        ASSERT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
     });
 }
 
@@ -87,9 +59,7 @@ TEST(Restart, twoTEqualsTPlusRestartBitForBit)
 // restarted run's does, and the buffer travels in the time folders (patch -3).
 TEST(Restart, inflowChannelTwoTEqualsTPlusRestartBitForBit)
 {
-    expectRestartBitForBit("openChannel/inflowChannel2D", "restartInflow", "0.3", "0.6", [](const test::CaseRunner& c) {
-        ASSERT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
-    });
+    expectRestartBitForBit("openChannel/inflowChannel2D", "restartInflow", "0.3", "0.6", [](const test::CaseRunner&) {});
 }
 
 TEST(Restart, sigkillDuringWritesLeavesCompleteTimesAndRestarts)

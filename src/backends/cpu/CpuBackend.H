@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "BackendUpdates.H"
+#include "PreviousState.H"
 #include "CompiledOptions.H"
 #include "WallTables.H"
 
@@ -159,18 +160,7 @@ public:
     bool uploadPrevious(const std::vector<std::int64_t>& id, const std::vector<rvec>& U0,
                         const std::vector<real>& rho0) override
     {
-        std::unordered_map<std::int64_t, std::size_t> where;
-        where.reserve(id.size());
-        for (std::size_t k = 0; k < id.size(); ++k) where[id[k]] = k;
-        for (std::size_t i = 0; i < fluid_.size(); ++i)
-        {
-            const auto it = where.find(fluid_.id[i]);
-            if (it == where.end())
-                throw FatalError("CpuBackend::uploadPrevious: no previous state for fluid particle "
-                                 + std::to_string(fluid_.id[i]));
-            v0_[i] = U0[it->second];
-            rho0_[i] = rho0[it->second];
-        }
+        previousStateInOrder(fluid_.id, id, U0, rho0, v0_, rho0_, "CpuBackend");
         return true;
     }
 

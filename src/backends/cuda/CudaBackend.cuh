@@ -38,6 +38,7 @@
 #include "TaggedId.H"
 
 #include "BackendUpdates.H"
+#include "PreviousState.H"
 #include "CompiledOptions.H"
 #include "WallTables.H"
 
@@ -236,6 +237,30 @@ public:
         x_.upload(in.x);
         U_.upload(in.U);
         rho_.upload(in.rho);
+    }
+
+    //- Verlet's previous state, in download()'s order (a Verlet time folder's
+    //  Uprev, rhoPrev: a restart then steps as the run that went on).
+    bool downloadPrevious(std::vector<rvec>& U0, std::vector<real>& rho0) override
+    {
+        v0_.download(U0);
+        rho0_.download(rho0);
+        return true;
+    }
+
+    bool uploadPrevious(const std::vector<std::int64_t>& id, const std::vector<rvec>& U0,
+                        const std::vector<real>& rho0) override
+    {
+        std::vector<std::int64_t> ids;
+        id_.download(ids);
+        int patch = 0;
+        for (auto& i : ids) decodeId(i, patch);   // the plain ids, as the time folder has them
+        std::vector<rvec> u;
+        std::vector<real> r;
+        previousStateInOrder(ids, id, U0, rho0, u, r, "CudaBackend");
+        v0_.upload(u);
+        rho0_.upload(r);
+        return true;
     }
 
     std::size_t countOutside() const override

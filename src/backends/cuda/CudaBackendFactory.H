@@ -1,7 +1,7 @@
 // The CUDA back end, seen from plain C++ (no CUDA headers): the factory, the
 // device query and the list of compiled instantiations. Built only when CMake
 // finds a CUDA compiler (SPHFOAM_HAVE_CUDA); the selector
-// (applications/solvers/sphFoam/BackendSelection.C) calls it.
+// (src/backends/selector/BackendSelection.C) calls it.
 //
 // Instantiated on the GPU (CudaBackend<Dim>D<Kernel>.cu): dimension {2, 3} x
 // the combinations of cudaOptions::Compiled (backends/common/CompiledOptions.H):
