@@ -8,6 +8,7 @@
 #include "de.H"
 #include "logLaw.H"
 #include "manning.H"
+#include "sectionDesign.H"
 #include "openChannelConstants.H"
 #include "velocityProfile.H"
 #include "vstar.H"
@@ -32,7 +33,7 @@ void requirePositive(const char* keyword, double v)
 // Step 1 (Eqs. 10, 11, 15): normal depth and the roughness in the other form.
 void hydraulics(const DesignInputs& in, ChannelDesign& d)
 {
-    const Section s{in.width};
+    const Section s = Section::wideChannel();
     if (in.n)
     {
         d.n = *in.n;
@@ -135,7 +136,9 @@ void discretisation(const DesignInputs& in, ChannelDesign& d)
 
 ChannelDesign designChannel(const DesignInputs& in)
 {
-    requirePositive("q", in.q);
+    checkSectionInputs(in);
+    const bool threeD = effectiveSection(in) != SectionShape::wide;
+    if (!threeD || !in.Q) requirePositive("q", in.q);
     requirePositive("S0", in.S0);
     if (in.n && in.ks) throw DesignError("ks", "and n are both given: give one (the other follows from Eq. 15)");
     if (!in.n && !in.ks) throw DesignError("n", "or ks is required: the bed roughness");
@@ -153,7 +156,8 @@ ChannelDesign designChannel(const DesignInputs& in)
     d.inputs = in;
     const char* roughnessKeyword = in.n ? "n" : "ks";
 
-    hydraulics(in, d);
+    if (threeD) sectionHydraulics(in, d);
+    else hydraulics(in, d);
     if (!(d.ks > 0) || !(d.ks < d.H))
         throw DesignError(roughnessKeyword, "gives ks = " + fmt(d.ks) + " m, not below the depth H = " +
                                                 fmt(d.H) + " m: no logarithmic profile");
@@ -184,8 +188,13 @@ ChannelDesign designChannel(const DesignInputs& in)
             " m/s): Eq. 25 needs it positive (a coarser dx, or alpha and dx on the criterion)");
     }
     d.Crough = Crough(in.S0, d.H, d.de, d.a, d.b, d.ks);
+    if (threeD)
+    {
+        sectionFriction(in, d);
+        checkWallResolution(in, d);
+    }
 
-    d.run = estimateRun(in.run, d.H, d.dx, in.width, d.V, in.S0, d.a);
+    d.run = estimateRun(in.run, d.H, d.dx, sectionOf(in), d.V, in.S0, d.a);
 
     // Range of the method.
     if (d.Da < DaTableMin || d.Da > DaTableMax)

@@ -20,7 +20,8 @@ const std::vector<std::string>& designDictKeywords()
 {
     static const std::vector<std::string> k{
         "q", "S0", "n", "ks", "roughnessLaw", "alpha", "dx", "width", "Ce", "calibration", "calibrationFile",
-        "length", "lengthOverH", "CFL", "hdx", "csFactor", "settlingDiffusionTimes"};
+        "length", "lengthOverH", "CFL", "hdx", "csFactor", "settlingDiffusionTimes", "section", "sideSlope", "Q",
+        "walls"};
     return k;
 }
 
@@ -44,20 +45,53 @@ std::string exact(double v)
 }
 
 std::string fmt(double v, int p = 4) { return formatScalar(v, p); }
+
+// The section, its sizes, the discharge (q or, in 3-D, Q) and the side walls'
+// roughness:  walls { n 0.012; }  or  walls { ks 0.0005; }  (a patch's own
+// sub-dictionary, as constant/boundaryProperties gives each patch its friction).
+void readSection(const Dictionary& dict, DesignInputs& in)
+{
+    in.width = dict.getOrDefault<double>("width", 0.0);
+    if (dict.found("width") && !(in.width > 0)) dict.fatalExpects("width", "a positive scalar (m)");
+    // Without 'section' a width means rectangular, as before sections had names.
+    const std::string section = dict.getWordOrDefault("section", sectionShapeNames(),
+                                                      dict.found("width") ? "rectangular" : "wide");
+    in.section = sectionShapeFromName(section);
+    if (in.section == SectionShape::wide && dict.found("width"))
+        dict.fatal("width", "is for section rectangular or trapezoidal: section wide is a unit width (2-D x-z)");
+    if (dict.found("sideSlope") && in.section != SectionShape::trapezoidal)
+        dict.fatal("sideSlope", "is for section trapezoidal, not " + section);
+    if (in.section == SectionShape::trapezoidal)
+        in.sideSlope = dict.getCheck<double>("sideSlope", [](double m) { return m >= 0; },
+                                             "a non-negative scalar (horizontal per vertical of each wall, e.g. 1.5)");
+    if (dict.found("Q") && dict.found("q"))
+        dict.fatal("Q", "and 'q' both given: give one (Q, the total discharge in m^3/s, or q = Q/B per unit of "
+                        "the bottom width in m^2/s)");
+    if (dict.found("Q") && in.section == SectionShape::wide)
+        dict.fatal("Q", "is the total discharge of a 3-D section: section wide takes q (m^2/s per unit width)");
+    in.Q = optionalScalar(dict, "Q");
+    in.q = in.Q ? 0.0 : dict.get<double>("q");
+    if (!dict.found("walls")) return;
+    if (in.section == SectionShape::wide) dict.fatal("walls", "gives side walls' roughness, but section wide has none");
+    const Dictionary& walls = dict.subDict("walls");
+    for (const std::string& k : walls.toc())
+        if (k != "n" && k != "ks") walls.fatal(k, "is not a walls keyword: expects n (Manning) or ks (Nikuradse, m)");
+    if (walls.found("n") == walls.found("ks")) walls.fatal("n", "or ks (exactly one) is required: the side walls' roughness");
+    in.wallN = optionalScalar(walls, "n");
+    in.wallKs = optionalScalar(walls, "ks");
+}
 } // namespace
 
 DesignInputs readDesignInputs(const Dictionary& dict, const std::filesystem::path& caseDir)
 {
     DesignInputs in;
-    in.q = dict.get<double>("q");
+    readSection(dict, in);
     in.S0 = dict.get<double>("S0");
     in.n = optionalScalar(dict, "n");
     in.ks = optionalScalar(dict, "ks");
     in.roughnessLaw = roughnessLawFromName(dict.getWordOrDefault("roughnessLaw", roughnessLawNames(), "strickler"));
     in.alpha = optionalScalar(dict, "alpha");
     in.dx = optionalScalar(dict, "dx");
-    in.width = dict.getOrDefault<double>("width", 0.0);
-    if (dict.found("width") && !(in.width > 0)) dict.fatalExpects("width", "a positive scalar (m)");
     in.Ce = optionalScalar(dict, "Ce");
 
     const std::string calibration = dict.getWordOrDefault("calibration", calibrationNames(), "sphFoam");
@@ -145,6 +179,65 @@ std::string sci(double v)
 
 // Whole counts below a billion in full, larger ones in 3 digits.
 std::string count(double v) { return v < 1e9 ? std::to_string(std::llround(v)) : sci(v); }
+
+// Inputs and hydraulics of a wide (2-D) section.
+void printWideHydraulics(std::ostream& os, const ChannelDesign& d)
+{
+    const DesignInputs& in = d.inputs;
+    std::vector<Row> inputs{
+        {"q", fmt(in.q), "m2/s", "discharge per unit width"},
+        {"S0", fmt(in.S0), "-", "bed slope"},
+        {in.n ? "n" : "ks", fmt(in.n ? *in.n : *in.ks), in.n ? "s/m^1/3" : "m",
+         in.n ? "Manning roughness" : "Nikuradse roughness"},
+        {"roughnessLaw", roughnessLawName(in.roughnessLaw), "", "ks <-> n form (Eq. 15)"},
+        {"section", "wide", "", "2-D x-z, unit width"}};
+    table(os, "Inputs", inputs);
+
+    std::vector<Row> hyd{
+        {"H", fmt(d.H), "m", "normal depth (Eq. 11)"},
+        {"V", fmt(d.V), "m/s", "mean velocity q/H"},
+        {"vstar", fmt(d.vstar), "m/s", "friction velocity sqrt(g Rh S0) (Eq. 10)"},
+        {"Fr", fmt(d.Fr), "-", std::string("Froude number V/sqrt(g H): ") + (d.Fr > 1 ? "supercritical" : "subcritical")},
+        {in.n ? "ks" : "n", in.n ? fmt(d.ks) : fmt(d.n), in.n ? "m" : "s/m^1/3",
+         (in.n ? "Nikuradse roughness, " : "Manning n, ") + roughnessLawName(in.roughnessLaw) + " form (Eq. 15)"}};
+    table(os, "Hydraulics", hyd);
+}
+
+std::string roughnessText(const PatchDesign& p) { return "n " + fmt(p.n) + ", ks " + fmt(p.ks) + " m"; }
+
+// Inputs and hydraulics of a 3-D section, with its Horton–Einstein split.
+void printSectionHydraulics(std::ostream& os, const ChannelDesign& d)
+{
+    const DesignInputs& in = d.inputs;
+    const bool trapezoid = d.section == SectionShape::trapezoidal;
+    const bool wallsGiven = in.wallN || in.wallKs;
+    std::vector<Row> inputs{
+        {in.Q ? "Q" : "q", fmt(in.Q ? *in.Q : in.q), in.Q ? "m3/s" : "m2/s",
+         in.Q ? "total discharge" : "discharge per unit of the bottom width, Q = q B"},
+        {"S0", fmt(in.S0), "-", "bed slope"},
+        {"section", sectionShapeName(d.section), "", "3-D, bottom width B = " + fmt(in.width) + " m" +
+                                                         (trapezoid ? ", side slope " + fmt(in.sideSlope) + ":1" : "")},
+        {in.n ? "n" : "ks", fmt(in.n ? *in.n : *in.ks), in.n ? "s/m^1/3" : "m", "bed roughness"},
+        {"walls", wallsGiven ? (in.wallN ? "n " + fmt(*in.wallN) : "ks " + fmt(*in.wallKs)) : "as bed", "",
+         "side walls' roughness"},
+        {"roughnessLaw", roughnessLawName(in.roughnessLaw), "", "ks <-> n form (Eq. 15)"}};
+    table(os, "Inputs", inputs);
+    table(os, "Hydraulics",
+          {{"H", fmt(d.H), "m", "normal depth (Eq. 11 with the composite n)"},
+           {"Q", fmt(d.Q), "m3/s", "discharge, q = Q/B = " + fmt(d.Q / in.width) + " m2/s"},
+           {"A", fmt(d.A), "m2", trapezoid ? "area (B + m H) H (Eq. H5)" : "area B H"},
+           {"P", fmt(d.P), "m", "wetted perimeter B + 2 H sqrt(1 + m^2) (Eq. H5)"},
+           {"Rh", fmt(d.Rh), "m", "hydraulic radius A/P (Eq. 10)"},
+           {"T", fmt(d.topWidth), "m", "top width B + 2 m H"},
+           {"V", fmt(d.V), "m/s", "mean velocity Q/A"},
+           {"vstar", fmt(d.vstar), "m/s", "friction velocity sqrt(g Rh S0) (Eq. 10)"},
+           {"Fr", fmt(d.Fr), "-", std::string("Froude number V/sqrt(g A/T): ") + (d.Fr > 1 ? "supercritical" : "subcritical")}});
+    table(os, "Roughness by the Horton-Einstein rule (equal mean velocity in each subarea; Chow 1959 6-5)",
+          {{"nComposite", fmt(d.n), "s/m^1/3", "[sum P_i n_i^1.5 / P]^(2/3) (Eq. H6)"},
+           {"bed", roughnessText(d.bed), "", "P " + fmt(d.bed.P) + " m, R " + fmt(d.bed.R) + " m (Eq. H7)"},
+           {"walls", roughnessText(d.walls), "", "P " + fmt(d.walls.P) + " m, R " + fmt(d.walls.R) + " m (Eq. H7)"},
+           {"bedShare", fmt(d.bed.share), "-", "bed's share of the boundary shear P_b n_b^1.5 / sum (Eq. H8)"}});
+}
 } // namespace
 
 void printDesign(std::ostream& os, const ChannelDesign& d)
@@ -159,26 +252,8 @@ void printDesign(std::ostream& os, const ChannelDesign& d)
     if (in.Ce) os << "; Ce overridden by the input: " << fmt(*in.Ce);
     os << "\n" << d.mode << "\n\n";
 
-    std::vector<Row> inputs{
-        {"q", fmt(in.q), "m2/s", "discharge per unit width"},
-        {"S0", fmt(in.S0), "-", "bed slope"},
-        {in.n ? "n" : "ks", fmt(in.n ? *in.n : *in.ks), in.n ? "s/m^1/3" : "m",
-         in.n ? "Manning roughness" : "Nikuradse roughness"},
-        {"roughnessLaw", roughnessLawName(in.roughnessLaw), "", "ks <-> n form (Eq. 15)"},
-        {"section", in.width > 0 ? "rectangular" : "wide", "",
-         in.width > 0 ? "width " + fmt(in.width) + " m (3-D)" : "2-D x-z, unit width"}};
-    table(os, "Inputs", inputs);
-
-    const bool rect = in.width > 0;
-    std::vector<Row> hyd{
-        {"H", fmt(d.H), "m", "normal depth (Eq. 11)"},
-        {"V", fmt(d.V), "m/s", "mean velocity q/H"},
-        {"vstar", fmt(d.vstar), "m/s", "friction velocity sqrt(g Rh S0) (Eq. 10)"},
-        {"Fr", fmt(d.Fr), "-", std::string("Froude number V/sqrt(g H): ") + (d.Fr > 1 ? "supercritical" : "subcritical")},
-        {in.n ? "ks" : "n", in.n ? fmt(d.ks) : fmt(d.n), in.n ? "m" : "s/m^1/3",
-         (in.n ? "Nikuradse roughness, " : "Manning n, ") + roughnessLawName(in.roughnessLaw) + " form (Eq. 15)"}};
-    if (rect) hyd.insert(hyd.begin() + 1, Row{"Rh", fmt(d.Rh), "m", "hydraulic radius BH/(B+2H) (Eq. 10)"});
-    table(os, "Hydraulics", hyd);
+    if (d.threeD()) printSectionHydraulics(os, d);
+    else printWideHydraulics(os, d);
 
     table(os, "Discretisation",
           {{"alpha", fmt(d.alpha), "-", "artificial viscosity (Eq. 3)"},
@@ -190,18 +265,27 @@ void printDesign(std::ostream& os, const ChannelDesign& d)
     table(os, "Velocity profile v(z) = a ln(z/ks) + b (Eq. 19)",
           {{"a", fmt(d.a), "m/s", "vstar/(Calpha Da) (Eq. 28), a/vstar = " + fmt(d.aOverVstar)},
            {"b", fmt(d.b), "m/s", "V - a (ln(H/ks) - 1) (Eq. 22)"}});
-    table(os, "Boundary friction",
-          {{"Ce", fmt(d.Ce), "-", "d_e/dx (Eq. 24)"},
-           {"de", fmt(d.de), "m", "effective distance Ce dx (Eq. 24)"},
-           {"Crough", fmt(d.Crough), "-", "roughness coefficient (Eq. 25)"}});
+    std::vector<Row> friction{{"Ce", fmt(d.Ce), "-", "d_e/dx (Eq. 24)"},
+                              {"de", fmt(d.de), "m", "effective distance Ce dx (Eq. 24)"},
+                              {"Crough", fmt(d.Crough), "-", "roughness coefficient (Eq. 25)"}};
+    if (d.threeD())
+    {
+        friction.back() = {"CroughBed", fmt(d.bed.Crough), "-", "bed's (Eq. 25, depth R_bed); also Crough"};
+        friction.push_back({"CroughWalls", fmt(d.walls.Crough), "-", "side walls' (Eq. 25, depth R_walls)"});
+    }
+    table(os, "Boundary friction", friction);
 
     const RunEstimate& r = d.run;
+    const bool rect = d.threeD();
     const std::string dims = std::to_string(r.nx) + (rect ? " x " + std::to_string(r.ny) : "") + " x " +
                              std::to_string(r.nz);
     table(os, "Periodic channel run (estimate)",
           {{"length", fmt(r.length), "m", in.run.length > 0 ? "periodic length, nx dx" :
                                                "periodic length, nx dx (default " + fmt(in.run.lengthOverH) + " H)"},
-           {"particles", count(r.nParticles), "", "fluid, " + dims + " (nx" + (rect ? " ny" : "") + " nz)"},
+           {"particles", count(r.nParticles), "", "fluid, " + dims + " (nx" + (rect ? " ny" : "") + " nz" +
+                                                      (d.section == SectionShape::trapezoidal
+                                                           ? "; ny across the top width, each layer as wide as "
+                                                             "the section at its height)" : ")")},
            {"h", fmt(r.h), "m", "smoothing length, hdx = " + fmt(in.run.hdx)},
            {"cs", fmt(r.cs), "m/s", "sound speed, " + fmt(in.run.csFactor) + " V (Eq. 5)"},
            {"dt", sci(r.dt), "s", "CFL h/cs, CFL = " + fmt(in.run.CFL)},
@@ -232,14 +316,16 @@ struct DesignLines
     void count(const std::string& k, long v, const std::string& comment) const { line(k, std::to_string(v), comment); }
 };
 
-void writeInputs(const DesignLines& o, const DesignInputs& in)
+void writeInputs(const DesignLines& o, const ChannelDesign& d)
 {
+    const DesignInputs& in = d.inputs;
     o.os << "\n// Inputs\n";
-    o.num("q", in.q, "discharge per unit width (m^2/s)");
+    if (d.threeD()) o.num("q", d.Q / in.width, "discharge per unit of the bottom width Q/B (m^2/s)");
+    else o.num("q", in.q, "discharge per unit width (m^2/s)");
     o.num("S0", in.S0, "bed slope (-)");
     o.line("roughnessLaw", roughnessLawName(in.roughnessLaw), "ks <-> n form (Eq. 15)");
     o.line("calibration", in.calibration.name, "Ce and Calpha law used");
-    if (in.width > 0) o.num("width", in.width, "channel width B (m), 3-D");
+    if (d.threeD()) o.num("width", in.width, "channel (bottom) width B (m), 3-D");
     o.line("roughnessInput", in.n ? "n" : "ks", "which roughness was given");
 }
 
@@ -258,6 +344,34 @@ void writeHydraulics(const DesignLines& o, const ChannelDesign& d)
     const double theta = std::atan(d.inputs.S0);
     o.line("gChannel", "(" + exact(gravity * std::sin(theta)) + " 0 " + exact(-gravity * std::cos(theta)) + ")",
            "tilted gravity for constant/g (m/s^2)");
+}
+
+// The 3-D section: its geometry at H, the Horton–Einstein split and each
+// patch's C_rough (Crough above is the bed's, so a 2-D case's $Crough works).
+void writeSection(const DesignLines& o, const ChannelDesign& d)
+{
+    const DesignInputs& in = d.inputs;
+    o.os << "\n// Section (3-D), Horton-Einstein split (Chow 1959 6-5), doc/physics.md 4.9\n";
+    o.line("section", sectionShapeName(d.section), "cross-section (wide, rectangular, trapezoidal)");
+    o.num("B", in.width, "bottom width (m)");
+    o.num("sideSlope", in.sideSlope, "side slope m, horizontal per vertical (-)");
+    o.num("Q", d.Q, "discharge (m^3/s)");
+    o.num("A", d.A, "flow area at H (m^2), Eq. H5");
+    o.num("P", d.P, "wetted perimeter at H (m), Eq. H5");
+    o.num("topWidth", d.topWidth, "top width B + 2 m H (m)");
+    o.num("nComposite", d.n, "composite Manning n (s/m^(1/3)), Eq. H6");
+    o.num("nBed", d.bed.n, "bed's Manning n (s/m^(1/3))");
+    o.num("nWalls", d.walls.n, "side walls' Manning n (s/m^(1/3))");
+    o.num("ksBed", d.bed.ks, "bed's Nikuradse roughness (m)");
+    o.num("ksWalls", d.walls.ks, "side walls' Nikuradse roughness (m)");
+    o.num("PBed", d.bed.P, "bed's wetted perimeter (m)");
+    o.num("PWalls", d.walls.P, "side walls' wetted perimeter, both walls (m)");
+    o.num("RBed", d.bed.R, "bed subarea's hydraulic radius (m), Eq. H7");
+    o.num("RWalls", d.walls.R, "walls subarea's hydraulic radius (m), Eq. H7");
+    o.num("bedShare", d.bed.share, "bed's share of the boundary shear (-), Eq. H8");
+    o.num("wallShare", d.walls.share, "side walls' share of the boundary shear (-), Eq. H8");
+    o.num("CroughBed", d.bed.Crough, "bed's roughness coefficient (-), Eq. 25 with R_bed");
+    o.num("CroughWalls", d.walls.Crough, "side walls' roughness coefficient (-), Eq. 25 with R_walls");
 }
 
 void writeDiscretisation(const DesignLines& o, const ChannelDesign& d)
@@ -311,7 +425,7 @@ void writeRunEstimate(const DesignLines& o, const ChannelDesign& d)
     o.num("dt", r.dt, "time step CFL h/cs (s)");
     o.num("length", r.length, "periodic length nx dx (m)");
     o.count("nx", r.nx, "particles along the channel (-)");
-    if (in.width > 0) o.count("ny", r.ny, "particles across the channel (-)");
+    if (d.threeD()) o.count("ny", r.ny, "particles across the top width (-)");
     o.count("nz", r.nz, "particles over the depth (-)");
     o.num("nParticles", r.nParticles, "fluid particles (-)");
     o.num("nutMax", r.nutMax, "turbulent viscosity at mid-depth (m^2/s), Eq. 21");
@@ -332,8 +446,9 @@ std::string designDictText(const ChannelDesign& d)
        << c.name << (c.file.empty() ? "" : " (" + c.file + ")") << "; source: " << c.source << "\n";
     for (const std::string& w : d.warnings) os << "// Warning: " << w << "\n";
     const DesignLines o{os};
-    writeInputs(o, d.inputs);
+    writeInputs(o, d);
     writeHydraulics(o, d);
+    if (d.threeD()) writeSection(o, d);
     writeDiscretisation(o, d);
     writeProfileAndFriction(o, d);
     writeRunEstimate(o, d);

@@ -1,5 +1,7 @@
 #include "hydraulicRadius.H"
 
+#include "sectionGeometry.H"
+
 namespace sphFoam
 {
 namespace openChannel
@@ -12,7 +14,9 @@ double hydraulicRadiusRectangular(double B, double H) { return B * H / (B + 2 * 
 
 double hydraulicRadius(const Section& s, double H)
 {
-    return s.wide() ? hydraulicRadiusWide(H) : hydraulicRadiusRectangular(s.width, H);
+    if (s.wide()) return hydraulicRadiusWide(H);
+    if (s.sideSlope == 0) return hydraulicRadiusRectangular(s.width, H);
+    return sectionArea(s, H) / wettedPerimeter(s, H);
 }
 } // namespace openChannel
 } // namespace sphFoam

@@ -1,6 +1,7 @@
 #include "manning.H"
 
 #include "bracketedRoot.H"
+#include "sectionGeometry.H"
 
 #include <cmath>
 
@@ -26,8 +27,19 @@ double normalDepth(const Section& s, double q, double S0, double n)
     if (s.wide()) return Hwide;
     // Eq. 11 with R_h = BH/(B+2H): q(H) = H R_h^{2/3} √S0 / n rises monotonically
     // with H, and exceeds the wide value's depth (R_h < H).
-    return increasingRoot([&](double H) { return H * manningVelocity(hydraulicRadius(s, H), S0, n) - q; },
-                          Hwide, "the normal depth (Manning, rectangular section)");
+    if (s.sideSlope == 0)
+        return increasingRoot([&](double H) { return H * manningVelocity(hydraulicRadius(s, H), S0, n) - q; },
+                              Hwide, "the normal depth (Manning, rectangular section)");
+    // Trapezoid: Q(H) = A V(R_h) rises monotonically with H (A and R_h both do);
+    // q is Q per unit of the bottom width B.
+    return increasingRoot([&](double H) { return sectionDischarge(s, H, S0, n) / s.width - q; }, Hwide,
+                          "the normal depth (Manning, trapezoidal section)");
+}
+
+// Eq. 11 times the area: Q = A R_h^{2/3} S^{1/2} / n
+double sectionDischarge(const Section& s, double H, double S, double n)
+{
+    return sectionArea(s, H) * manningVelocity(hydraulicRadius(s, H), S, n);
 }
 } // namespace openChannel
 } // namespace sphFoam

@@ -1,6 +1,7 @@
 #include "runCost.H"
 
 #include "nut.H"
+#include "sectionGeometry.H"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +10,20 @@ namespace sphFoam
 {
 namespace openChannel
 {
-RunEstimate estimateRun(const RunSettings& s, double H, double dx, double width, double V, double S0, double a)
+namespace
+{
+// Fluid particles in one x-slice of a trapezoid: each of the nz layers (centred
+// at z = (k + 1/2) dx) holds as many columns of dx as its width T(z) takes.
+double trapezoidSliceParticles(const Section& section, long nz, double dx)
+{
+    double n = 0;
+    for (long k = 0; k < nz; ++k) n += std::max(1L, std::lround(topWidth(section, (k + 0.5) * dx) / dx));
+    return n;
+}
+} // namespace
+
+RunEstimate estimateRun(const RunSettings& s, double H, double dx, const Section& section, double V, double S0,
+                        double a)
 {
     RunEstimate r;
     const double length = s.length > 0 ? s.length : s.lengthOverH * H;
@@ -17,8 +31,9 @@ RunEstimate estimateRun(const RunSettings& s, double H, double dx, double width,
     r.nx = std::max(1L, std::lround(length / dx));
     r.length = r.nx * dx;
     r.nz = std::max(1L, std::lround(H / dx));
-    r.ny = width > 0 ? std::max(1L, std::lround(width / dx)) : 1;
-    r.nParticles = double(r.nx) * double(r.ny) * double(r.nz);
+    r.ny = section.wide() ? 1 : std::max(1L, std::lround(topWidth(section, H) / dx));
+    r.nParticles = section.sideSlope > 0 ? double(r.nx) * trapezoidSliceParticles(section, r.nz, dx)
+                                         : double(r.nx) * double(r.ny) * double(r.nz);
     r.h = s.hdx * dx;
     r.cs = s.csFactor * V;
     r.dt = s.CFL * r.h / r.cs;

@@ -3,6 +3,8 @@
 // to settle over several diffusion times of the depth (Eq. 21).
 #pragma once
 
+#include "hydraulicRadius.H"
+
 namespace sphFoam
 {
 namespace openChannel
@@ -21,8 +23,8 @@ struct RunSettings
 struct RunEstimate
 {
     double length = 0;      //!< nx dx (m)
-    long nx = 0, ny = 1, nz = 0;
-    double nParticles = 0;  //!< fluid particles nx ny nz
+    long nx = 0, ny = 1, nz = 0;    //!< ny across the top width in 3-D
+    double nParticles = 0;  //!< fluid particles: nx ny nz, or nx times the section's lattice points (trapezoid)
     double h = 0;           //!< smoothing length (m)
     double cs = 0;          //!< sound speed (m/s)
     double dt = 0;          //!< CFL h / cs (s)
@@ -33,7 +35,8 @@ struct RunEstimate
     double particleEvaluations = 0; //!< nParticles · nSteps · evaluationsPerStep
 };
 
-//- width <= 0: a 2-D x-z channel (ny = 1).
-RunEstimate estimateRun(const RunSettings& s, double H, double dx, double width, double V, double S0, double a);
+//- A wide section: a 2-D x-z channel (ny = 1).
+RunEstimate estimateRun(const RunSettings& s, double H, double dx, const Section& section, double V, double S0,
+                        double a);
 } // namespace openChannel
 } // namespace sphFoam
