@@ -162,6 +162,9 @@ ChannelDesign designChannel(const DesignInputs& in)
         throw DesignError(roughnessKeyword, "gives ks = " + fmt(d.ks) + " m, not below the depth H = " +
                                                 fmt(d.H) + " m: no logarithmic profile");
     discretisation(in, d);
+    // Before the friction chains: a channel too narrow for its dx fails there
+    // too, but this says why.
+    if (threeD) checkWallResolution(in, d);
 
     // Step 3 (Eqs. 28, 22): a = v* / (Cα Da) (= v*/κ on the criterion), b.
     d.aOverVstar = aOverVstar(d.Calpha, d.Da);
@@ -188,11 +191,7 @@ ChannelDesign designChannel(const DesignInputs& in)
             " m/s): Eq. 25 needs it positive (a coarser dx, or alpha and dx on the criterion)");
     }
     d.Crough = Crough(in.S0, d.H, d.de, d.a, d.b, d.ks);
-    if (threeD)
-    {
-        sectionFriction(in, d);
-        checkWallResolution(in, d);
-    }
+    if (threeD) sectionFriction(in, d);
 
     d.run = estimateRun(in.run, d.H, d.dx, sectionOf(in), d.V, in.S0, d.a);
 
