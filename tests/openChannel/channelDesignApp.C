@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 using namespace sphFoam;
 namespace fs = std::filesystem;
@@ -124,4 +125,63 @@ TEST(openChannelApp, refusesNonPositiveQ)
     std::string log;
     EXPECT_EQ(c.run("", log), 1) << log;
     EXPECT_NE(log.find("channelDesignDict:8: keyword 'q'"), std::string::npos) << log;
+}
+
+// 3-D sections: a trapezoid with smoother walls writes the section's keywords;
+// bad section input names file:line and keyword and says what is valid.
+TEST(openChannelApp, trapezoidWritesSectionKeywords)
+{
+    TempCase c("trap");
+    c.dict("section trapezoidal;\nwidth 1;\nsideSlope 1.5;\nq 2;\nS0 0.01;\nn 0.025;\nwalls { n 0.015; }\n"
+           "alpha 0.0025;\nlengthOverH 3.5;\n");
+    std::string log;
+    ASSERT_EQ(c.run("", log), 0) << log;
+    EXPECT_NE(log.find("nComposite"), std::string::npos) << log;
+    EXPECT_NE(log.find("CroughWalls"), std::string::npos) << log;
+    const Dictionary d = Dictionary::read(c.dir / "system" / "channelDesign");
+    EXPECT_EQ(d.get<std::string>("section"), "trapezoidal");
+    EXPECT_EQ(d.get<double>("B"), 1.0);
+    EXPECT_EQ(d.get<double>("sideSlope"), 1.5);
+    EXPECT_EQ(d.get<double>("Crough"), d.get<double>("CroughBed"));
+    EXPECT_LT(d.get<double>("CroughWalls"), d.get<double>("CroughBed"));
+    EXPECT_GT(d.get<double>("nComposite"), 0.015);
+    EXPECT_LT(d.get<double>("nComposite"), 0.025);
+    EXPECT_NEAR(d.get<double>("bedShare") + d.get<double>("wallShare"), 1, 1e-12);
+    EXPECT_NEAR(d.get<double>("Q"), 2, 1e-12);
+    for (const char* k : {"Rh", "ny", "nParticles", "A", "P", "topWidth", "RBed", "RWalls", "nBed", "nWalls"})
+        EXPECT_TRUE(d.found(k)) << k;
+}
+
+namespace
+{
+// channelDesign refuses body; the log holds every fragment.
+void expectRefused(const std::string& name, const std::string& body, const std::vector<std::string>& fragments)
+{
+    TempCase c(name);
+    c.dict(body);
+    std::string log;
+    EXPECT_EQ(c.run("", log), 1) << log;
+    for (const std::string& f : fragments) EXPECT_NE(log.find(f), std::string::npos) << f << "\n" << log;
+    EXPECT_FALSE(fs::exists(c.dir / "system" / "channelDesign"));
+}
+} // namespace
+
+TEST(openChannelApp, refusesBadSections)
+{
+    // The header is 7 lines: the body's first line is line 8.
+    expectRefused("noWidth", "q 2;\nS0 0.01;\nn 0.02;\nsection rectangular;\n",
+                  {"channelDesignDict:11: keyword 'section'", "rectangular needs 'width'"});
+    expectRefused("negSlope", "q 2;\nS0 0.01;\nn 0.02;\nsection trapezoidal;\nwidth 1;\nsideSlope -1;\n",
+                  {"channelDesignDict:13: keyword 'sideSlope'", "non-negative"});
+    expectRefused("unknown", "q 2;\nS0 0.01;\nn 0.02;\nsection circular;\nwidth 1;\n",
+                  {"channelDesignDict:11: keyword 'section'", "wide rectangular trapezoidal", "circular"});
+    expectRefused("Qandq", "q 2;\nQ 2;\nS0 0.01;\nn 0.02;\nwidth 1;\n",
+                  {"channelDesignDict:9: keyword 'Q'", "both given"});
+    expectRefused("Qwide", "Q 2;\nS0 0.01;\nn 0.02;\n", {"channelDesignDict:8: keyword 'Q'", "section wide takes q"});
+    expectRefused("wallsWide", "q 2;\nS0 0.01;\nn 0.02;\nwalls { n 0.01; }\n",
+                  {"channelDesignDict:11: keyword 'walls'", "section wide has none"});
+    expectRefused("wallsBad", "q 2;\nS0 0.01;\nn 0.02;\nwidth 1;\nwalls\n{\n    nn 0.01;\n}\n",
+                  {"channelDesignDict:14: keyword 'nn'", "expects n (Manning) or ks"});
+    expectRefused("narrow", "Q 0.1;\nS0 0.01;\nn 0.02;\nwidth 0.1;\nalpha 0.0025;\n",
+                  {"channelDesignDict:11: keyword 'width'", "friction layers", "no fluid free of both walls"});
 }
