@@ -200,6 +200,13 @@ std::vector<BadInput> catalogue()
          }, {"channelDesignDict:", "keyword 'length'", "periodic length of", "shorter than", "lengthOverH"}},
         {"designTwoLengths", channel, "channelDesign", [](const CaseRunner& c) { append(c, "system/channelDesignDict", "length 2;\n"); },
          {"channelDesignDict:", "keyword 'lengthOverH'", "both given"}},
+        // 3-D sections: a rectangle needs its width, a trapezoid a non-negative side slope, a section a known name.
+        {"designRectangularWithoutWidth", channel, "channelDesign", [](const CaseRunner& c) { append(c, "system/channelDesignDict", "section rectangular;\n"); },
+         {"channelDesignDict:", "keyword 'section'", "rectangular needs 'width'"}},
+        {"designNegativeSideSlope", channel, "channelDesign", [](const CaseRunner& c) { append(c, "system/channelDesignDict", "section trapezoidal;\nwidth 1;\nsideSlope -1;\n"); },
+         {"channelDesignDict:", "keyword 'sideSlope'", "non-negative"}},
+        {"designUnknownSection", channel, "channelDesign", [](const CaseRunner& c) { append(c, "system/channelDesignDict", "section oval;\n"); },
+         {"channelDesignDict:", "keyword 'section'", "(wide rectangular trapezoidal)", "'oval'"}},
         {"postProcessNotAChannel", tank, "postProcess", [](const CaseRunner&) {}, {"constant/g", "no bed slope", "gravity tilted by the slope"}, "blockParticles", "-func openChannel"},
         {"postProcessNoSuchTime", "openChannel/ljOnlyChannel2D", "postProcess", [](const CaseRunner&) {}, {"no time folder"}, "blockParticles", "-func openChannel -time 99"},
         {"postProcessBadTimeRange", "openChannel/ljOnlyChannel2D", "postProcess", [](const CaseRunner&) {}, {"-time", "1:x"}, "blockParticles", "-func openChannel -time 1:x"},
