@@ -114,14 +114,14 @@ TEST(openChannelSections, normalDepthAgainstBisection)
         const ChannelDesign d = designChannel(sectionInputs(shape, 1.2, m));
         EXPECT_NEAR(d.H, bisectNormalDepth(2.4, 1.2, m, 0.01, 0.02), 1e-10);
         EXPECT_NEAR(d.V * d.A, 2.4, 1e-12);
-        EXPECT_NEAR(d.n, 0.02, 1e-15);
+        EXPECT_EQ(d.n, 0.02);
     }
 }
 
 TEST(openChannelSections, hortonEinsteinByHand)
 {
     // Equal n: n itself, whatever the perimeters.
-    EXPECT_NEAR(hortonEinsteinN({{1.2, 0.02}, {1.6, 0.02}}), 0.02, 1e-15);
+    EXPECT_EQ(hortonEinsteinN({{1.2, 0.02}, {1.6, 0.02}}), 0.02);
     // Bed P = 1, n = 0.03; walls P = 2, n = 0.012:
     // n_c = [(1 · 0.03^1.5 + 2 · 0.012^1.5) / 3]^{2/3} = 0.0026084069^{2/3} = 0.0189489.
     const double nc = hortonEinsteinN({{1, 0.03}, {2, 0.012}});
