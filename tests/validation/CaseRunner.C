@@ -48,6 +48,17 @@ void CaseRunner::setEntry(const std::string& file, const std::string& keyword, c
     std::ofstream(path) << text;
 }
 
+void CaseRunner::replaceText(const std::string& file, const std::string& from, const std::string& to) const
+{
+    const auto path = dir_ / file;
+    std::string text = readFile(path);
+    const std::size_t at = text.find(from);
+    if (at == std::string::npos || text.find(from, at + 1) != std::string::npos)
+        throw std::runtime_error(path.string() + ": '" + from + "' does not occur exactly once");
+    text.replace(at, from.size(), to);
+    std::ofstream(path) << text;
+}
+
 int CaseRunner::run(const std::string& app, const std::string& args) const
 {
     const std::string cmd = binDir() + "/" + app + " -case '" + dir_.string() + "' " + args

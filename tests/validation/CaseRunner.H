@@ -19,6 +19,9 @@ public:
 
     //- Replace the value of a top-level `keyword value;` line of a case file.
     void setEntry(const std::string& file, const std::string& keyword, const std::string& value) const;
+    //- Replace the one occurrence of `from` in a case file by `to` (an entry
+    //  that setEntry cannot reach, e.g. a keyword replaced by a sub-dictionary).
+    void replaceText(const std::string& file, const std::string& from, const std::string& to) const;
 
     //- Run an installed application on the case; returns its exit code.
     //  Output goes to log.<app>.

@@ -1,12 +1,15 @@
 // The inflow/outflow channel (tutorials/openChannel/inflowChannel2D): the inlet
-// feeds q = 2 m^2/s at the design's normal depth into a 12 m friction channel
-// (n = 0.02 by design), the outlet lets the flow leave. After the start's
-// transient (a particle crosses the channel in 3.5 s) the reach from 3 to
-// 10.8 m must carry the inflow and show the design's roughness.
+// feeds q ~ 2 m^2/s at the design's normal depth into a 12 m friction channel
+// (n = 0.02 by design), the outlet lets the flow leave. The inflow here is the
+// design's log law (Eq. 19 with its a, b, ks; the tutorial's is uniform), a
+// developed profile, so that the reach from 3 to 10.8 m is uniform once the
+// start's transient has passed (a particle crosses the channel in 3.5 s) and
+// its friction slope measures the bed's roughness.
 #include "CaseRunner.H"
 
 #include "dictionary/Dictionary.H"
 #include "timeFolders/TimeFolderReader.H"
+#include "timeFolders/TimeName.H"
 
 #include <gtest/gtest.h>
 
@@ -20,7 +23,16 @@ using namespace sphFoam;
 TEST(InflowChannel, reachCarriesTheInflowAtTheDesignRoughness)
 {
     test::CaseRunner c("openChannel/inflowChannel2D", "inflowChannel");
-    c.setEntry("system/controlDict", "endTime", "8");
+    c.setEntry("system/controlDict", "endTime", "12");
+    // A time every 0.25 s: the friction slope below is averaged over the 29
+    // of t = 5-12 s (from 4 snapshots it scattered by ~10 % between two runs
+    // that differ only in round-off: the flow's particle noise).
+    c.setEntry("system/controlDict", "writeInterval", "0.25");
+    // A uniform inflow is still developing at 8 s (measured: S_f 0.0053 against
+    // S0 0.01, a/v* 1.05, the depth falling from 0.61 to 0.55 m along the reach):
+    // no roughness could be told from it in a test's time.
+    c.replaceText("constant/boundaryProperties", "velocity    $:design.V;",
+                  "velocityProfile { type logLaw; a $:design.a; b $:design.b; ks $:design.ks; bed 0; }");
     ASSERT_EQ(c.run("channelDesign"), 0) << c.logTail("channelDesign");
     ASSERT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
     setenv("OMP_NUM_THREADS", "1", 1);   // ~2,000 particles: one thread is the fastest here
@@ -33,19 +45,23 @@ TEST(InflowChannel, reachCarriesTheInflowAtTheDesignRoughness)
     ASSERT_TRUE(std::regex_search(log, m, std::regex("Open boundaries: ([0-9]+) particles came in through the inlet, "
                                                      "([0-9]+) left through the outlet")));
     const long in = std::stol(m[1]), out = std::stol(m[2]);
-    // 8 s at 3.4657 m/s, 10 layers of dx = 0.057708 m: 4,804 in; the channel
-    // holds ~2,080, so about as many left (the start's fluid and the new).
-    EXPECT_NEAR(double(in), 8 * 3.4657 / 0.057708 * 10, 10.0);
+    // The inlet's q (the log law's layers: ~3.7 % above the design's 2, as the log states).
+    std::smatch qm;
+    ASSERT_TRUE(std::regex_search(log, qm, std::regex(R"(\(q = ([0-9.]+) m\^2/s\))"))) << "no inlet q in the log";
+    const double qInlet = std::stod(qm[1]);
+    // 12 s of q_in / dx^2 particles a second (dx = 0.057708 m): ~7,470 in; the
+    // channel holds ~2,080, so about as many left (the start's fluid and the new).
+    EXPECT_NEAR(double(in), 12 * qInlet / (0.057708 * 0.057708), 10.0);
     EXPECT_NEAR(double(out), double(in), 0.1 * double(in));
 
     const Dictionary design = Dictionary::read(c.dir() / "system/channelDesign");
-    const Dictionary summary = Dictionary::read(c.dir() / "postProcessing/openChannel/8/summary.dat");
+    const Dictionary summary = Dictionary::read(c.dir() / "postProcessing/openChannel/12/summary.dat");
     const double q = summary.get<double>("q"), H = summary.get<double>("H"), n = summary.get<double>("n");
-    std::cout << "[ figures ] inflow channel, reach 3-10.8 m, t = 5-8 s: q " << q << " m^2/s (inflow 2), H " << H
+    std::cout << "[ figures ] inflow channel, reach 3-10.8 m, t = 5-12 s: q " << q << " m^2/s (inflow " << qInlet << "), H " << H
               << " m (normal depth " << design.get<double>("H") << "), n " << n << " (design 0.02)" << std::endl;
     // Continuity: the reach carries what the inlet gives, to the sections'
     // sampling noise (~1 % between snapshots).
-    EXPECT_NEAR(q, 2.0, 0.02 * 2.0);
+    EXPECT_NEAR(q, qInlet, 0.02 * qInlet);
     EXPECT_NEAR(H, design.get<double>("H"), 0.05 * design.get<double>("H"));
 
     // The roughness by a measure of its own: n above follows from H and q
@@ -53,7 +69,7 @@ TEST(InflowChannel, reachCarriesTheInflowAtTheDesignRoughness)
     // nothing to their checks. The friction slope does: the energy head of a
     // section, E = H + (sum u^3) / (2 g cos(theta) sum u) (the kinetic energy
     // flux, so the velocity profile's development along the reach counts),
-    // from the particles of each 0.5 m section at t = 5-8 s, fitted by a line
+    // from the particles of each 0.5 m section at t = 5-12 s, fitted by a line
     // in x, gives S_f = S0 - dE/dx (in the bed's frame the bed is flat and
     // gravity's x-component is the slope); Manning with S_f gives the n the
     // friction produced, whether the reach is uniform or not.
@@ -62,9 +78,10 @@ TEST(InflowChannel, reachCarriesTheInflowAtTheDesignRoughness)
     const int nSec = int((x1 - x0) / width);
     std::vector<double> count(nSec, 0), sumU(nSec, 0), sumU3(nSec, 0);
     int snapshots = 0;
-    for (const char* t : {"5", "6", "7", "8"})
+    for (const io::TimeDir& t : io::listTimeFolders(c.dir()))
     {
-        const io::FieldSet f = io::readCloud(c.dir(), t, "fluid");
+        if (t.value < 5 - 1e-9) continue;
+        const io::FieldSet f = io::readCloud(c.dir(), t.name, "fluid");
         const auto& U = f.vectors.at("U");
         for (std::size_t i = 0; i < f.positions.size(); ++i)
         {
@@ -87,19 +104,20 @@ TEST(InflowChannel, reachCarriesTheInflowAtTheDesignRoughness)
     const double dEdx = (nSec * sxE - sx * sE) / (nSec * sxx - sx * sx);
     const double Sf = 0.01 - dEdx, Hm = sH / nSec, Vm = sV / nSec;
     const double nEnergy = Sf > 0 ? std::pow(Hm, 2.0 / 3.0) * std::sqrt(Sf) / Vm : 0;
-    std::cout << "[ figures ] inflow channel, friction slope over " << nSec << " sections, t = 5-8 s: dE/dx " << dEdx
+    std::cout << "[ figures ] inflow channel, friction slope over " << nSec << " sections, t = 5-12 s: dE/dx " << dEdx
               << ", S_f " << Sf << " (S0 0.01), n from S_f " << nEnergy << " (from H, q and S0 " << n << "), a/v* "
               << summary.get<double>("aOverVstar") << " (developed: 2.5-2.9)" << std::endl;
-    // Measured when written: dE/dx 0.0047, S_f 0.0053, n from S_f 0.0149, a/v*
-    // 1.05: at 8 s the reach is still developing from the uniform inflow (depth
-    // falling from 0.61 to 0.55 m along it, the log-law profile not formed), so
-    // the friction is not yet the design's and n from H and q agrees with the
-    // design only because the reach's mean depth passes through the normal
-    // depth. That n is therefore not asserted (it would add nothing to the H
-    // and q checks); the friction slope is reported, and bounded only as far
-    // as it is known: the bed's friction takes a sizeable share of the slope's
-    // gravity (a frictionless bed gives S_f ~ 0), and not much more than all of
-    // it. The roughness itself is guarded by PeriodicChannel (+-3 %).
-    EXPECT_GT(Sf, 0.25 * 0.01);
-    EXPECT_LT(Sf, 1.25 * 0.01);
+    // Measured when written (2026-12-17, t = 5-12 s, 29 snapshots): S_f
+    // 0.00991, n from S_f 0.01957, a/v* 2.80, the depth within 2 % along the
+    // reach. Two runs that differ only in round-off (binary or ascii writes),
+    // over 4-8 s: S_f 0.00956 and 0.01014, so the scatter is a few %. With
+    // the bed's C_rough 20 % weaker the flow accelerates along the reach and
+    // S_f is 0.00916, n from S_f 0.01855: outside both bounds, while n from H
+    // and q (0.01932 against 0.01960) would not have told.
+    EXPECT_NEAR(Sf, 0.01, 0.07 * 0.01);
+    EXPECT_NEAR(nEnergy, 0.02, 0.05 * 0.02);
+    // The profile is developed (the log law's slope, this solver's calibration:
+    // 2.5-2.9 in the periodic channel; a uniform inflow gives ~1).
+    EXPECT_GT(summary.get<double>("aOverVstar"), 2.3);
+    EXPECT_LT(summary.get<double>("aOverVstar"), 3.3);
 }
