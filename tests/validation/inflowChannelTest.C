@@ -109,8 +109,9 @@ TEST(InflowChannel, reachCarriesTheInflowAtTheDesignRoughness)
               << summary.get<double>("aOverVstar") << " (developed: 2.5-2.9)" << std::endl;
     // Measured when written (2026-12-17, t = 5-12 s, 29 snapshots): S_f
     // 0.00991, n from S_f 0.01957, a/v* 2.80, the depth within 2 % along the
-    // reach. Two runs that differ only in round-off (binary or ascii writes),
-    // over 4-8 s: S_f 0.00956 and 0.01014, so the scatter is a few %. With
+    // reach; the same run with ascii writes (a round-off apart: the written
+    // state seeds the inlet's schedule) S_f 0.01023, n from S_f 0.01987, so
+    // the scatter is ~2 % (over 4-8 s only: 0.00956 and 0.01014). With
     // the bed's C_rough 20 % weaker the flow accelerates along the reach and
     // S_f is 0.00916, n from S_f 0.01855: outside both bounds, while n from H
     // and q (0.01932 against 0.01960) would not have told.
