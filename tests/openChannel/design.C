@@ -4,6 +4,7 @@
 #include "ChannelDesign.H"
 #include "Crough.H"
 #include "DesignError.H"
+#include "RefusedKeyword.H"
 #include "de.H"
 #include "ks.H"
 
@@ -12,6 +13,7 @@
 #include <cmath>
 
 using namespace sphFoam::openChannel;
+using sphFoam::openChannel::test::refusedKeyword;
 
 namespace
 {
@@ -31,19 +33,6 @@ bool hasWarning(const ChannelDesign& d, const std::string& text)
     for (const auto& w : d.warnings)
         if (w.find(text) != std::string::npos) return true;
     return false;
-}
-
-std::string refusedKeyword(const DesignInputs& in)
-{
-    try
-    {
-        designChannel(in);
-    }
-    catch (const DesignError& e)
-    {
-        return e.keyword();
-    }
-    return "";
 }
 } // namespace
 

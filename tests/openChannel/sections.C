@@ -5,6 +5,7 @@
 #include "Calibration.H"
 #include "ChannelDesign.H"
 #include "DesignError.H"
+#include "RefusedKeyword.H"
 #include "hortonEinstein.H"
 #include "manning.H"
 #include "sectionGeometry.H"
@@ -17,6 +18,7 @@
 #include <functional>
 
 using namespace sphFoam::openChannel;
+using sphFoam::openChannel::test::refusedKeyword;
 
 namespace
 {
@@ -51,19 +53,6 @@ DesignInputs sectionInputs(SectionShape shape, double B, double m)
     in.calibration = calibrationByName("sphFoam");
     in.run.lengthOverH = 3.5;
     return in;
-}
-
-std::string refusedKeyword(const DesignInputs& in)
-{
-    try
-    {
-        designChannel(in);
-    }
-    catch (const DesignError& e)
-    {
-        return e.keyword();
-    }
-    return "";
 }
 } // namespace
 
