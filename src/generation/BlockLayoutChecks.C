@@ -37,7 +37,7 @@ void checkInsideDomain(const BlockLayout& L)
             {
                 if (!L.active(a) || s.periodic[a] || (p[a] >= lo[a] - tol && p[a] <= hi[a] + tol)) continue;
                 const Wall& wall = L.walls[w];
-                wall.dict->fatal(wall.type == "line" ? "points" : "origin",
+                wall.dict->fatal(wall.keyword,
                     "puts wall '" + wall.name + "' outside the domain box: it reaches " + axis(a) + " = "
                     + formatScalar(p[a]) + " but " + L.box(a) + " (extend the domain's "
                     + (p[a] < lo[a] ? "lower" : "upper") + " bound, or shorten the wall)");
@@ -49,7 +49,7 @@ void checkInsideDomain(const BlockLayout& L)
             if (s.periodic[a])
             {
                 if (b.max[a] - b.min[a] > hi[a] - lo[a] + tol)
-                    b.dict->fatal("max", "fluid block '" + b.name + "' is longer along " + axis(a) + " ("
+                    b.dict->fatal(b.maxKeyword, "fluid block '" + b.name + "' is longer along " + axis(a) + " ("
                                   + formatScalar(b.max[a] - b.min[a]) + " m) than the period ("
                                   + formatScalar(hi[a] - lo[a]) + " m): its particles would overlap their images");
                 continue;
@@ -57,7 +57,7 @@ void checkInsideDomain(const BlockLayout& L)
             if (b.min[a] < lo[a] - tol || b.max[a] > hi[a] + tol)
             {
                 const bool above = b.max[a] > hi[a] + tol;
-                b.dict->fatal(above ? "max" : "min",
+                b.dict->fatal(above ? b.maxKeyword : b.minKeyword,
                     "puts fluid block '" + b.name + "' outside the domain box: the block spans " + axis(a) + " "
                     + formatScalar(b.min[a]) + " .. " + formatScalar(b.max[a]) + " but " + L.box(a) + " ("
                     + (above ? "raise the domain's upper" : "lower the domain's lower") + " bound"
@@ -74,7 +74,7 @@ void checkFluidWithinWalls(const BlockLayout& L)
         {
             if (s.periodic[a] || !L.active(a) || L.wallUpper[a] - L.wallLower[a] < s.dx) continue;
             if (b.min[a] < L.wallLower[a] - 1e-9 || b.max[a] > L.wallUpper[a] + 1e-9)
-                b.dict->fatal("min", "puts fluid block '" + b.name + "' outside every wall along " + axis(a)
+                b.dict->fatal(b.minKeyword, "puts fluid block '" + b.name + "' outside every wall along " + axis(a)
                               + " (walls span " + formatScalar(L.wallLower[a]) + " .. " + formatScalar(L.wallUpper[a])
                               + ")");
         }
@@ -161,7 +161,7 @@ void checkWallBelowFluid(const BlockLayout& L, const CellGrid& grid, const Parti
         std::string where;
         for (int a : across) where += std::string(where.empty() ? "" : ", ") + axisName[a] + " = " + formatScalar(x[a]);
         const FluidBlock& from = blockOf(L, x);
-        from.dict->fatal("min", "fluid block '" + from.name + "' has no wall below it (along gravity, " + axis(down)
+        from.dict->fatal(from.minKeyword, "fluid block '" + from.name + "' has no wall below it (along gravity, " + axis(down)
                          + ") at " + where
                          + ": no wall bounds the fluid there, it would fall out of the domain (extend a wall "
                            "under the whole block" + (s.periodic[across[0]] ? ", the bed over the whole period" : "")

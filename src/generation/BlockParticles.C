@@ -3,6 +3,7 @@
 #include "case/InletBuffer.H"
 
 #include "BlockLayout.H"
+#include "ChannelBlock.H"
 
 #include "CellList.H"
 
@@ -90,33 +91,37 @@ void readSpacing(const Dictionary& dict, BlockLayout& L, const std::filesystem::
         ? dict.getCheck<double>("wallGap", [](double v) { return v >= 0; }, "a non-negative distance (m)") : 0.5 * s.dx;
 }
 
-//- The walls (and the patch names, in their order of first use) and each
-//  wall's particles with their extent.
+//- A wall, its patch (the names in their order of first use), its particles
+//  and their extent.
+void addWall(BlockLayout& L, Wall wall, std::vector<std::string>& patches)
+{
+    if (std::find(patches.begin(), patches.end(), wall.patch) == patches.end()) patches.push_back(wall.patch);
+    L.wallPoints.push_back(wall.generate(L.scene.dxc));
+    for (const auto& p : L.wallPoints.back())
+        for (int a = 0; a < 3; ++a)
+        {
+            L.wallLower[a] = std::min(L.wallLower[a], p[a]);
+            L.wallUpper[a] = std::max(L.wallUpper[a], p[a]);
+        }
+    L.walls.push_back(std::move(wall));
+}
+
+//- The walls of the walls sub-dictionary (optional with a channel).
 void readWalls(const Dictionary& dict, BlockLayout& L, std::vector<std::string>& patches)
 {
+    if (!dict.found("walls") && dict.found("channel")) return;
     const Dictionary& wallsDict = dict.subDict("walls");
     for (const auto& e : wallsDict.entries())
     {
         if (!e.isDict()) wallsDict.fatalExpects(e.keyword(), "a wall sub-dictionary { type line; points (...); }");
-        L.walls.push_back(Wall::read(e.keyword(), e.dict(), L.scene.dimension));
-        if (std::find(patches.begin(), patches.end(), L.walls.back().patch) == patches.end())
-            patches.push_back(L.walls.back().patch);
+        addWall(L, Wall::read(e.keyword(), e.dict(), L.scene.dimension), patches);
     }
-    if (L.walls.empty()) dict.fatal("walls", "needs at least one wall");
-    for (const auto& w : L.walls)
-    {
-        L.wallPoints.push_back(w.generate(L.scene.dxc));
-        for (const auto& p : L.wallPoints.back())
-            for (int a = 0; a < 3; ++a)
-            {
-                L.wallLower[a] = std::min(L.wallLower[a], p[a]);
-                L.wallUpper[a] = std::max(L.wallUpper[a], p[a]);
-            }
-    }
+    if (L.walls.empty() && !dict.found("channel")) dict.fatal("walls", "needs at least one wall");
 }
 
 void readBlocks(const Dictionary& dict, BlockLayout& L)
 {
+    if (!dict.found("fluid") && dict.found("channel")) return;
     const Dictionary& fluidDict = dict.subDict("fluid");
     for (const auto& e : fluidDict.entries())
     {
@@ -126,7 +131,21 @@ void readBlocks(const Dictionary& dict, BlockLayout& L)
             if (L.blocks.back().overlaps(L.blocks[b], L.scene.dimension))
                 fluidDict.fatal(e.keyword(), "overlaps fluid block '" + L.blocks[b].name + "'");
     }
-    if (L.blocks.empty()) dict.fatal("fluid", "needs at least one fluid block");
+    if (L.blocks.empty() && !dict.found("channel")) dict.fatal("fluid", "needs at least one fluid block");
+}
+
+//- A channel (ChannelBlock.H): its bed and side walls, its water as a block.
+void readChannel(const Dictionary& dict, BlockLayout& L, GeneratedCase& out)
+{
+    if (!dict.found("channel")) return;
+    const ChannelBlock channel = ChannelBlock::read(dict, L.scene);
+    for (Wall& w : channel.walls()) addWall(L, std::move(w), out.patches);
+    FluidBlock water = channel.block();
+    for (const auto& b : L.blocks)
+        if (water.overlaps(b, L.scene.dimension))
+            channel.dict->fatal("depth", "puts the channel's water over fluid block '" + b.name + "'");
+    L.blocks.push_back(std::move(water));
+    out.channelSummary = channel.summary();
 }
 
 //- The domain: given, or the extent of walls and fluid with a margin of a few dx.
@@ -211,7 +230,7 @@ void fillBlocks(const BlockLayout& L, const CellGrid& grid, GeneratedCase& out)
             out.fluid.push_back(q);
         }
         if (out.fluid.size() == before)
-            b.dict->fatal("max", "fluid block '" + b.name + "' holds no particle (smaller than dx = "
+            b.dict->fatal(b.maxKeyword, "fluid block '" + b.name + "' holds no particle (smaller than dx = "
                           + formatScalar(L.scene.dx) + " or entirely within wallGap of a wall)");
     }
 }
@@ -230,6 +249,7 @@ GeneratedCase generateBlockParticles(const std::filesystem::path& caseDir)
     readWalls(dict, layout, out.patches);
     readBlocks(dict, layout);
     readDomain(dict, layout);
+    readChannel(dict, layout, out);
     checkInsideDomain(layout);
 
     const SceneParameters& s = out.scene;

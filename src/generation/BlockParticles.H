@@ -7,6 +7,8 @@
 //   domain { lower (..); upper (..); periodic (x); }   // optional; needed for periodic axes
 //   fluid { column { type box; min (..); max (..); velocity (0 0 0); freeSurface 2; } }
 //   walls { tank { type line; points ((0 0 3) (0 0 0) (5 0 0) (5 0 3)); patch walls; } }
+//   channel { section trapezoidal; width 1; sideSlope 1.5; depth 0.5; }   // 3-D: bed, side
+//            walls and water of one section; fluid and walls optional then (ChannelBlock.H)
 #pragma once
 
 #include "ParticleSet.H"
@@ -25,6 +27,7 @@ struct GeneratedCase
     ParticleSet fluid{"fluid"}, boundary{"boundary"};
     std::size_t droppedNearWalls = 0;
     std::size_t inletBuffer = 0;   //!< of the fluid: an inlet's buffer particles (patch -3)
+    std::string channelSummary;    //!< a channel's line for the log ("" without one)
 
     //- Text of constant/domain.
     std::string domainDictText() const;

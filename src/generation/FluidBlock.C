@@ -51,6 +51,7 @@ bool FluidBlock::overlaps(const FluidBlock& o, int dimension) const
 
 void FluidBlock::fill(ParticleSet& fluid, const SceneParameters& scene) const
 {
+    if (selfFill) return selfFill(fluid, scene);
     const double dx = scene.dx;
     auto count = [&](int a) { return long(std::floor((max[a] - min[a]) / dx + 1e-9)); };
     const long nx = count(0), ny = scene.dimension == 3 ? count(1) : 1, nz = count(2);

@@ -14,6 +14,7 @@
 #include "case/LogLawProfile.H"
 #include "primitives/Vec3.H"
 
+#include <functional>
 #include <string>
 
 namespace sphFoam
@@ -33,6 +34,11 @@ struct FluidBlock
     LogLawProfile profile;              //!< u(z) when logLaw
     double jitter = 0;                  //!< random offset, fraction of dx per axis
     const Dictionary* dict = nullptr;   //!< where it was defined (for messages)
+    //- The keywords that place its lower and upper bounds, for messages.
+    std::string minKeyword = "min", maxKeyword = "max";
+    //- A block that fills itself (a channel's water, ChannelBlock.H): min and
+    //  max are then its extent, and fill() calls this.
+    std::function<void(ParticleSet&, const SceneParameters&)> selfFill;
 
     //- Read `name { type box; min (..); max (..); velocity (..); freeSurface z; }`.
     static FluidBlock read(const std::string& name, const Dictionary& d, int dimension);

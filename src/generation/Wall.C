@@ -18,6 +18,7 @@ Wall Wall::read(const std::string& name, const Dictionary& d, int dimension)
         w.points = d.get<std::vector<dvec>>("points");
         if (w.points.size() < 2) d.fatalExpects("points", "at least two points ((x 0 z) (x 0 z) ...)");
         for (auto& p : w.points) p.y = 0;
+        w.keyword = "points";
     }
     else
     {
@@ -26,6 +27,7 @@ Wall Wall::read(const std::string& name, const Dictionary& d, int dimension)
         w.edge2 = d.get<dvec>("edge2");
         if (magSqr(w.edge1) <= 0) d.fatalExpects("edge1", "a non-zero edge vector");
         if (magSqr(w.edge2) <= 0) d.fatalExpects("edge2", "a non-zero edge vector");
+        w.keyword = "origin";
     }
     return w;
 }

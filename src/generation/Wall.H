@@ -23,6 +23,9 @@ struct Wall
     std::vector<dvec> points;    //!< line: the polyline
     dvec origin, edge1, edge2;   //!< rectangle
     const Dictionary* dict = nullptr;
+    //- The keyword that places the wall, for messages (points, origin; a
+    //  channel's walls: width, wallTop).
+    std::string keyword;
 
     static Wall read(const std::string& name, const Dictionary& d, int dimension);
 

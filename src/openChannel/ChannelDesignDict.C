@@ -400,6 +400,14 @@ void writeDiscretisation(const DesignLines& o, const ChannelDesign& d)
           "inflow channel: domain start, the inlet's buffer of " + std::to_string(bufferColumns) + " columns + 2 dx (m)");
     o.num("domainDownstream", d.run.length + support + 2 * d.dx,
           "inflow channel: domain end, length + 3 h + 2 dx past the outlet (m)");
+    if (!d.threeD()) return;
+    // Across the width (blockParticles' channel, centred on y = 0): its side
+    // walls |y| = y0 + m z reach y0 + m domainTop at the top, y0 below
+    // B/2 + sqrt(1 + m^2) dx (src/generation/ChannelBlock.H); 3 h beyond.
+    const double m = d.inputs.sideSlope;
+    const double side = 0.5 * d.inputs.width + m * 2.6 * d.H + std::sqrt(1 + m * m) * d.dx + support;
+    o.num("domainSideLower", -side, "3-D channel: domain box across the width, lower y: side walls to domainTop + 3 h (m)");
+    o.num("domainSideUpper", side, "3-D channel: domain box across the width, upper y (m)");
 }
 
 void writeProfileAndFriction(const DesignLines& o, const ChannelDesign& d)

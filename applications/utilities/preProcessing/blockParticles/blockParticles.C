@@ -27,6 +27,7 @@ int main(int argc, char** argv)
                       << " dropped within wallGap of a wall"
                       << (c.inletBuffer ? "; " + std::to_string(c.inletBuffer) + " of them the inlet's buffer" : "")
                       << ")\n"
+                      << (c.channelSummary.empty() ? "" : c.channelSummary + "\n")
                       << "Boundary particles " << c.boundary.size() << " (dxc " << c.scene.dxc << " m) in "
                       << c.patches.size() << " patch(es):";
             for (const auto& p : c.patches) std::cout << " " << p;

@@ -1,0 +1,249 @@
+#include "ChannelBlock.H"
+
+#include "dictionary/Dictionary.H"
+#include "case/SceneParameters.H"
+#include "sph/eos/Tait.H"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace sphFoam
+{
+namespace
+{
+const std::vector<std::string> knownKeywords{"section", "width", "sideSlope", "depth", "wallTop", "acrossWidth",
+                                             "bedPatch", "wallPatch", "velocity", "velocityProfile"};
+
+std::string fmt(double v) { return formatScalar(v, 6); }
+
+void checkKeywords(const Dictionary& d)
+{
+    std::string known;
+    for (const auto& k : knownKeywords) known += (known.empty() ? "" : ", ") + k;
+    for (const auto& k : d.toc())
+        if (std::find(knownKeywords.begin(), knownKeywords.end(), k) == knownKeywords.end())
+            d.fatal(k, "is not a channel keyword: expects " + known);
+}
+
+void readSection(const Dictionary& d, ChannelBlock& c)
+{
+    if (d.found("section") && !d.isDict("section") && d.get<std::string>("section") == "wide")
+        d.fatal("section", "is wide, the 2-D design (a unit width of bed): a channel is a 3-D section, rectangular "
+                           "or trapezoidal (channelDesignDict: section, width; or use a box block and a line bed in 2-D)");
+    c.section = d.getWord("section", {"rectangular", "trapezoidal"});
+    c.width = d.getCheck<double>("width", [](double v) { return v > 0 && std::isfinite(v); },
+                                 "a positive bottom width B (m)");
+    if (c.section == "trapezoidal")
+        c.sideSlope = d.getCheck<double>("sideSlope", [](double v) { return v >= 0 && std::isfinite(v); },
+                                         "a non-negative side slope m (horizontal per vertical, e.g. 1.5)");
+    else if (d.found("sideSlope") && d.get<double>("sideSlope") != 0)
+        d.fatal("sideSlope", "is for section trapezoidal: a rectangular section has vertical walls (give 0 or leave "
+                             "it out)");
+    c.depth = d.getCheck<double>("depth", [](double v) { return v > 0 && std::isfinite(v); },
+                                 "a positive water depth H (m)");
+    const double layers = c.depth / c.dx;
+    c.nz = std::lround(layers);
+    if (c.nz < 1 || std::abs(layers - double(c.nz)) > 1e-6)
+        d.fatal("depth", "must be a whole number of dx = " + fmt(c.dx) + " m (it is " + fmt(layers)
+                         + " dx): the water's layers fill the depth (channelDesign's dx is H / nz)");
+}
+
+void readVelocity(const Dictionary& d, ChannelBlock& c)
+{
+    c.velocity = d.getOrDefault<dvec>("velocity", dvec(0, 0, 0));
+    if (const Dictionary* p = d.findDict("velocityProfile"))
+    {
+        if (d.found("velocity"))
+            d.fatal("velocity", "and 'velocityProfile' both given: give one (a uniform velocity, or the log law)");
+        if (p->found("bed"))
+            p->fatal("bed", "is not for a channel: its bed is the plane z = 0 and the log law runs along the "
+                            "distance to the nearest wall");
+        c.logLaw = true;
+        c.profile = LogLawProfile::read(*p);
+    }
+    else if (d.found("velocityProfile"))
+        d.fatalExpects("velocityProfile", "a sub-dictionary { type logLaw; a ..; b ..; ks ..; }");
+}
+
+void readAcross(const Dictionary& top, const Dictionary& d, const SceneParameters& s, ChannelBlock& c)
+{
+    if (!s.periodic[0])
+        top.fatal(top.found("domain") ? "domain" : "channel",
+                  "a channel is streamwise-periodic: give domain { lower (..); upper (..); periodic (x); } (its "
+                  "period along x is the channel's length, $length of the design)");
+    c.x0 = s.lower.x;
+    c.length = s.upper.x - s.lower.x;
+    c.nx = std::lround(c.length / c.dx);
+    c.periodicAcross = d.getWordOrDefault("acrossWidth", {"walls", "periodic"}, "walls") == "periodic";
+    c.bedPatch = d.getOrDefault<std::string>("bedPatch", "bed");
+    if (!c.periodicAcross)
+    {
+        if (s.periodic[1])
+            d.fatal(d.found("acrossWidth") ? "acrossWidth" : "width",
+                    "gives side walls (acrossWidth walls, the default) but the domain is periodic in y: give "
+                    "acrossWidth periodic, or drop y from the domain's periodic axes");
+        c.wallPatch = d.getOrDefault<std::string>("wallPatch", "walls");
+        if (c.wallPatch == c.bedPatch)
+            d.fatal("wallPatch", "names the bed's patch '" + c.bedPatch + "': the bed and the side walls are separate "
+                                 "patches, so that constant/boundaryProperties gives each its own friction (give both "
+                                 "the same Crough there for one roughness)");
+        return;
+    }
+    if (c.section != "rectangular")
+        d.fatal("acrossWidth", "periodic needs section rectangular: a trapezoid's sloped walls cannot repeat across "
+                               "the width");
+    if (d.found("wallPatch")) d.fatal("wallPatch", "is for side walls, and acrossWidth periodic has none");
+    if (!s.periodic[1])
+        d.fatal("acrossWidth", "is periodic but the domain is not periodic in y: give domain { periodic (x y); }");
+    const double period = s.upper.y - s.lower.y;
+    if (std::abs(period - c.width) > 1e-9 * std::max(1.0, c.width))
+        d.fatal("width", "must equal the domain's period across the width with acrossWidth periodic: width "
+                         + fmt(c.width) + " m, the domain spans y " + fmt(s.lower.y) + " .. " + fmt(s.upper.y));
+    c.yStart = s.lower.y;
+}
+
+//- n_k and the side walls' offset y0 (module comment in ChannelBlock.H).
+void layOut(const Dictionary& d, ChannelBlock& c)
+{
+    c.rows.assign(std::size_t(c.nz), 0);
+    const double s = std::sqrt(1 + c.sideSlope * c.sideSlope);
+    double reach = -1e300;   // max over layers of (outermost y - m z)
+    double area = 0;         // the section's area below layer k's top, in dx^2
+    long placed = 0;         // particles across the layers below
+    for (long k = 0; k < c.nz; ++k)
+    {
+        area += c.layerWidth(k) / c.dx;
+        const long n = c.periodicAcross ? std::lround(c.width / c.dx)
+                                        : long(std::floor(area + 0.5 + 1e-9)) - placed;
+        placed += n;
+        if (n < 1)
+            d.fatal("width", "holds no particle across the bottom layer: width " + fmt(c.width) + " m against dx = "
+                             + fmt(c.dx) + " m (a wider channel or a finer dx)");
+        c.rows[std::size_t(k)] = n;
+        reach = std::max(reach, 0.5 * double(n - 1) * c.dx - c.sideSlope * c.layerZ(k));
+    }
+    c.y0 = reach + s * c.dx;
+}
+} // namespace
+
+ChannelBlock ChannelBlock::read(const Dictionary& top, const SceneParameters& s)
+{
+    const Dictionary& d = top.subDict("channel");
+    if (s.dimension != 3)
+        top.fatal("channel", "is a 3-D block (dimension 3): in 2-D give a box fluid block and a line bed");
+    checkKeywords(d);
+    ChannelBlock c;
+    c.dict = &d;
+    c.dx = s.dx;
+    readSection(d, c);
+    readAcross(top, d, s, c);
+    readVelocity(d, c);
+    const double fluidTop = c.depth + 0.5 * c.dx;
+    c.wallTop = d.found("wallTop") ? d.getCheck<double>("wallTop", [](double v) { return std::isfinite(v); },
+                                                        "a height (m)") : s.upper.z;
+    if (!c.periodicAcross && !(c.wallTop > fluidTop))
+        d.fatal(d.found("wallTop") ? "wallTop" : "depth",
+                "puts the side walls' top (" + fmt(c.wallTop) + " m" + (d.found("wallTop") ? "" : ", the domain's top")
+                + ") at or below the water's surface depth + dx/2 = " + fmt(fluidTop) + " m: raise wallTop");
+    layOut(d, c);
+    return c;
+}
+
+double ChannelBlock::layerWidth(long k) const { return width + 2 * sideSlope * (double(k) + 0.5) * dx; }
+
+double ChannelBlock::rowY(long k, long j) const
+{
+    if (periodicAcross) return yStart + (double(j) + 0.5) * dx;
+    return (double(j) - 0.5 * double(rows[std::size_t(k)] - 1)) * dx;
+}
+
+double ChannelBlock::wallDistance(const dvec& x) const
+{
+    if (periodicAcross) return x.z;
+    const double side = (y0 + sideSlope * x.z - std::abs(x.y)) / std::sqrt(1 + sideSlope * sideSlope);
+    return std::min(x.z, side);
+}
+
+double ChannelBlock::fluidArea() const
+{
+    long n = 0;
+    for (long r : rows) n += r;
+    return double(n) * dx * dx;
+}
+
+std::vector<Wall> ChannelBlock::walls() const
+{
+    auto wall = [&](const std::string& name, const std::string& patch, dvec origin, dvec edge2, const char* keyword) {
+        Wall w;
+        w.name = name;
+        w.patch = patch;
+        w.type = "rectangle";
+        w.origin = origin;
+        w.edge1 = dvec(length, 0, 0);
+        w.edge2 = edge2;
+        w.dict = dict;
+        w.keyword = keyword;
+        return w;
+    };
+    if (periodicAcross) return {wall("channel bed", bedPatch, dvec(x0, yStart, 0), dvec(0, width, 0), "width")};
+    const double m = sideSlope;
+    return {wall("channel bed", bedPatch, dvec(x0, -y0, 0), dvec(0, 2 * y0, 0), "width"),
+            wall("channel side wall y < 0", wallPatch, dvec(x0, -y0, 0), dvec(0, -m * wallTop, wallTop), "wallTop"),
+            wall("channel side wall y > 0", wallPatch, dvec(x0, y0, 0), dvec(0, m * wallTop, wallTop), "wallTop")};
+}
+
+FluidBlock ChannelBlock::block() const
+{
+    FluidBlock b;
+    b.name = "channel";
+    b.dict = dict;
+    b.minKeyword = "width";
+    b.maxKeyword = "depth";
+    double half = 0;
+    for (long k = 0; k < nz; ++k) half = std::max(half, std::abs(rowY(k, 0)) + 0.5 * dx);
+    b.min = periodicAcross ? dvec(x0, yStart, 0.5 * dx) : dvec(x0, -half, 0.5 * dx);
+    b.max = periodicAcross ? dvec(x0 + length, yStart + width, depth + 0.5 * dx) : dvec(x0 + length, half, depth + 0.5 * dx);
+    b.freeSurface = depth + 0.5 * dx;
+    const ChannelBlock self = *this;
+    b.selfFill = [self](ParticleSet& fluid, const SceneParameters& scene) { self.fill(fluid, scene); };
+    return b;
+}
+
+void ChannelBlock::fill(ParticleSet& fluid, const SceneParameters& scene) const
+{
+    const TaitEquationOfState eos(scene.rho0, scene.cs, scene.gamma);
+    const double mass = scene.rho0 * dx * dx * dx;
+    const double surface = depth + 0.5 * dx;
+    for (long k = 0; k < nz; ++k)
+        for (long j = 0; j < rows[std::size_t(k)]; ++j)
+            for (long i = 0; i < nx; ++i)
+            {
+                Particle q;
+                q.x = dvec(x0 + (double(i) + 0.5) * dx, rowY(k, j), layerZ(k));
+                q.U = rvec(velocity);
+                if (logLaw) q.U.x = real(profile.u(wallDistance(q.x)));
+                const double p = std::max(0.0, scene.rho0 * (-scene.g.z) * (surface - q.x.z));
+                q.rho = real(eos.density(p));
+                q.p = real(p);
+                q.mass = real(mass);
+                q.patch = -1;
+                q.id = std::int64_t(fluid.size());
+                fluid.push_back(q);
+            }
+}
+
+std::string ChannelBlock::summary() const
+{
+    std::ostringstream os;
+    os << "Channel            " << section << ", B " << fmt(width) << " m";
+    if (section == "trapezoidal") os << ", side slope " << fmt(sideSlope) << ":1";
+    os << ", depth " << fmt(depth) << " m: " << nz << " layers of " << rows.front();
+    if (rows.back() != rows.front()) os << " to " << rows.back();
+    os << " across, " << nx << " columns; water area " << fmt(fluidArea()) << " m2, section A " << fmt(sectionArea())
+       << " m2; ";
+    if (periodicAcross) os << "periodic across the width (no side walls)";
+    else os << "side walls |y| = " << fmt(y0) << " + " << fmt(sideSlope) << " z up to z = " << fmt(wallTop);
+    return os.str();
+}
+} // namespace sphFoam
