@@ -95,7 +95,7 @@ TEST(FunctionCall, refusesWhatTheFunctionDoesNotRead)
 
 TEST(FunctionObjectTypes, everyTypeByName)
 {
-    EXPECT_EQ(functionObjectTypeNames(), "steadyState, openChannel, damBreakFront, hydrostaticPressure");
+    EXPECT_EQ(functionObjectTypeNames(), "steadyState, openChannel, damBreakFront, hydrostaticPressure, wallShear");
     EXPECT_EQ(FunctionObject::types().size(), functionObjectTypes().size());
     for (const auto& t : functionObjectTypes())
     {

@@ -4,6 +4,7 @@
 #include "HydrostaticPressureFunction.H"
 #include "OpenChannelFunction.H"
 #include "SteadyState.H"
+#include "WallShearFunction.H"
 
 namespace sphFoam
 {
@@ -14,7 +15,8 @@ const std::vector<FunctionObjectType>& functionObjectTypes()
     // with them.
     static const std::vector<FunctionObjectType> types{SteadyState::typeInfo(), OpenChannelFunction::typeInfo(),
                                                        DamBreakFrontFunction::typeInfo(),
-                                                       HydrostaticPressureFunction::typeInfo()};
+                                                       HydrostaticPressureFunction::typeInfo(),
+                                                       WallShearFunction::typeInfo()};
     return types;
 }
 

@@ -1,5 +1,6 @@
 #include "OpenChannelFunction.H"
 
+#include "case/ParticleFields.H"
 #include "case/SceneParameters.H"
 #include "dictionary/Dictionary.H"
 #include "error/error.H"
@@ -16,7 +17,8 @@ namespace sphFoam
 namespace
 {
 //- The channel as the analysis needs it: g, the slope from the tilted gravity,
-//  dx, alpha, the period and the bed's C_rough (the first friction patch).
+//  dx, alpha, the period and the bed's C_rough (the first friction patch); in
+//  3-D the section (channelSection).
 OpenChannelInputs channelInputs(const SceneParameters& s)
 {
     OpenChannelInputs in;
@@ -29,14 +31,27 @@ OpenChannelInputs channelInputs(const SceneParameters& s)
                          + "): openChannel expects gravity tilted by the slope, flow along +x");
     in.alpha = s.alpha;
     in.length = s.upper.x - s.lower.x;
-    if (s.dimension == 3)
-    {
-        in.width = s.upper.y - s.lower.y;
-        in.rectangular = !s.periodic[1];
-    }
     for (const auto& p : s.patches)
         if (p.friction) { in.Crough = p.Crough; break; }
     return in;
+}
+
+//- 3-D: the section of system/channelDesign when there is one (section,
+//  B, sideSlope, bedShare; `section wide`: periodic across y, B its period),
+//  else side walls unless y is periodic, B the domain's width.
+void channelSection(OpenChannelInputs& in, const SceneParameters& s, const std::filesystem::path& caseDir)
+{
+    in.dimension = 3;
+    in.width = s.upper.y - s.lower.y;
+    in.sideWalls = !s.periodic[1];
+    const auto designFile = caseDir / "system" / "channelDesign";
+    if (!std::filesystem::exists(designFile)) return;
+    const Dictionary design = Dictionary::read(designFile);
+    if (design.getOrDefault<std::string>("section", "wide") == "wide") return;
+    in.sideWalls = true;
+    in.width = design.get<double>("B");
+    in.sideSlope = design.getOrDefault<double>("sideSlope", 0.0);
+    in.bedShareDesign = design.getOrDefault<double>("bedShare", -1.0);
 }
 } // namespace
 
@@ -63,51 +78,48 @@ OpenChannelFunction::OpenChannelFunction(const std::string& name, const Dictiona
     requireSerial(dict, c);
     const SceneParameters scene = SceneParameters::read(c.caseDir);
     inputs_ = channelInputs(scene);
-    if (dict.found("reach"))
-    {
-        const auto r = dict.get<std::vector<double>>("reach");
-        if (r.size() != 2 || !(r[1] > r[0])) dict.fatalExpects("reach", "two positions (x0 x1) in m with x0 < x1");
-        x0_ = r[0];
-        x1_ = r[1];
-        wholeDomain_ = false;
-    }
-    else if (scene.hasInlet && scene.hasOutlet)
-    {
-        const double L = scene.outlet.x - scene.inlet.x;
-        x0_ = scene.inlet.x + 0.25 * L;
-        x1_ = scene.outlet.x - 0.1 * L;
-        wholeDomain_ = false;
-    }
-    if (!wholeDomain_) inputs_.length = x1_ - x0_;
+    reach_ = ChannelReach::read(dict, scene);
+    if (!reach_.wholeDomain) inputs_.length = reach_.x1 - reach_.x0;
+    if (scene.dimension != 3) return;
+    channelSection(inputs_, scene, c.caseDir);
+    // The bed's share of the friction: the solver's friction term on the
+    // particles (WallShear.H), against the walls of the start time.
+    if (scene.anyFriction())
+        wallShear_ = std::make_unique<WallShear>(scene, readParticles(c.caseDir, c.startTimeName, "boundary"));
 }
 
 void OpenChannelFunction::printHeader() const
 {
     std::cout << name() << ": S0 " << inputs_.S0 << ", dx " << inputs_.dx << ", alpha " << inputs_.alpha << ", L "
               << inputs_.length << " m";
-    if (!wholeDomain_) std::cout << " (the reach x = " << x0_ << " to " << x1_ << " m)";
+    if (!reach_.wholeDomain) std::cout << " (the reach x = " << reach_.x0 << " to " << reach_.x1 << " m)";
+    if (inputs_.dimension == 3)
+        std::cout << ", " << (inputs_.sideWalls ? "side walls" : "periodic across y") << ", B " << inputs_.width
+                  << " m, side slope " << inputs_.sideSlope;
     std::cout << ", C_rough " << inputs_.Crough << "\n\n"
               << std::setw(10) << "Time" << std::setw(10) << "H" << std::setw(10) << "q" << std::setw(10) << "V"
               << std::setw(10) << "n" << std::setw(10) << "a/v*" << std::setw(10) << "Ce" << std::setw(12)
               << "logLawRms" << std::endl;
 }
 
-ParticleSet OpenChannelFunction::inReach(const ParticleSet& f) const
+OpenChannelResult OpenChannelFunction::analyse(const ParticleSet& f, int snapshots) const
 {
-    ParticleSet out(f.name);
-    for (std::size_t i = 0; i < f.size(); ++i)
-        if (f.patch[i] == ParticleSet::fluidPatch && (wholeDomain_ || (f.x[i].x >= x0_ && f.x[i].x < x1_)))
-            out.push_back(f.particle(i));
-    return out;
+    OpenChannelResult r = analyseOpenChannel(f, inputs_);
+    if (!wallShear_) return r;
+    const WallShearResult w = wallShear_->evaluate(f, inputs_.length, snapshots);
+    r.cross.bedShare = w.bedShare;
+    r.cross.frictionBalance = w.balance;
+    r.cross.wallShear = true;
+    return r;
 }
 
 void OpenChannelFunction::execute(double t, const ParticleSet& fluid)
 {
     if (samples_++ == 0) printHeader();   // at the first sample: a dry run prints none
-    const ParticleSet f = inReach(fluid);
+    const ParticleSet f = reach_.fluidIn(fluid);
     if (!average_)
     {
-        const OpenChannelResult r = analyseOpenChannel(f, inputs_);
+        const OpenChannelResult r = analyse(f, 1);
         write(timeName(), r);
         report(timeName(), r);
         return;
@@ -127,7 +139,7 @@ void OpenChannelFunction::end()
     // profile.
     const real w = real(1) / real(pooledTimes_);
     for (auto& m : pooled_.mass) m = m * w;
-    OpenChannelResult r = analyseOpenChannel(pooled_, inputs_);
+    OpenChannelResult r = analyse(pooled_, pooledTimes_);
     r.averagedFrom = firstTime_;
     r.snapshots = pooledTimes_;
     write(lastName_, r);
@@ -151,6 +163,23 @@ void OpenChannelFunction::write(const std::string& timeName, const OpenChannelRe
     sections.columns = {"x", "H", "q", "U", "rho", "momentum"};
     for (const auto& s : r.sections) sections.rows.push_back({s.x, s.H, s.q, s.U, s.rho, s.momentum});
     io::writeTable(io::postProcessingFile(caseDir_, name(), timeName, "sections"), sections);
+    if (inputs_.dimension == 3) writeCrossSection(timeName, r.cross);
+}
+
+void OpenChannelFunction::writeCrossSection(const std::string& timeName, const CrossSectionResult& c) const
+{
+    io::Table cells;
+    cells.comments = {"openChannel cross-section: u(y, z) averaged along the reach, cells of dx x dx (y slowest)",
+                      "u: volume-weighted mean u_x; fill: sum V / (L dx^2), the cell's share of water"};
+    cells.columns = {"y", "z", "u", "fill"};
+    for (const auto& p : c.cells) cells.rows.push_back({p.y, p.z, p.u, p.fill});
+    io::writeTable(io::postProcessingFile(caseDir_, name(), timeName, "crossSection"), cells);
+    io::Table width;
+    width.comments = {"openChannel across the width: columns of dx",
+                      "h = sum V / (L dx) (m), q = sum V u / (L dx) (m^2/s), U = q/h"};
+    width.columns = {"y", "h", "q", "U"};
+    for (const auto& p : c.width) width.rows.push_back({p.y, p.h, p.q, p.U});
+    io::writeTable(io::postProcessingFile(caseDir_, name(), timeName, "width"), width);
 }
 
 void OpenChannelFunction::report(const std::string& label, const OpenChannelResult& r) const

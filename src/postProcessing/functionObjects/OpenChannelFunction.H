@@ -2,6 +2,10 @@
 // discharge, u(z) and nu_t(z), the log-law fit, Manning n, ks, Ce) from the
 // fluid in the reach, with the case's g, slope, dx, alpha and C_rough.
 // Writes postProcessing/<name>/<time>/{summary.dat, profile.dat, sections.dat}
+// (3-D also crossSection.dat, u(y, z), and width.dat, h(y) and q(y); the
+// profile is the centreline's with side walls; summary.dat adds B, sideSlope,
+// A, P, Q and bedShare, the bed's share of the walls' friction force measured
+// by WallShear.H, beside bedShareDesign from system/channelDesign)
 // and a row of the log's table per sample; with `average` the sampled times are
 // analysed together in end() (each snapshot's particles weighted 1/K: a time
 // average), written under the last time and logged as "first-last".
@@ -10,9 +14,12 @@
 //   functions { hydraulics { type openChannel; interval 1; reach (3 10.8); } }
 #pragma once
 
+#include "ChannelReach.H"
 #include "FunctionObjectTypes.H"
 #include "OpenChannelAnalysis.H"
+#include "WallShear.H"
 
+#include <memory>
 #include <string>
 
 namespace sphFoam
@@ -26,9 +33,12 @@ public:
 
 private:
     void execute(double t, const ParticleSet& fluid) override;
-    //- The fluid particles within the reach (an inlet's buffer never counts).
-    ParticleSet inReach(const ParticleSet& fluid) const;
+    //- The analysis, with the bed's share of the friction in 3-D (snapshots:
+    //  how many times f pools).
+    OpenChannelResult analyse(const ParticleSet& f, int snapshots) const;
     void write(const std::string& timeName, const OpenChannelResult& r) const;
+    //- 3-D: crossSection.dat (u(y, z)) and width.dat (h, q across the width).
+    void writeCrossSection(const std::string& timeName, const CrossSectionResult& c) const;
     void report(const std::string& label, const OpenChannelResult& r) const;
     //- The inputs and the table's header, for the log.
     void printHeader() const;
@@ -36,8 +46,8 @@ private:
     std::filesystem::path caseDir_;
     bool writes_;
     OpenChannelInputs inputs_;
-    double x0_ = 0, x1_ = 0;
-    bool wholeDomain_ = true;   //!< no reach: nothing filtered
+    ChannelReach reach_;
+    std::unique_ptr<WallShear> wallShear_;   //!< 3-D with friction: the bed's share
     bool average_;
     //- average: the sampled times' particles, and the first and last time.
     ParticleSet pooled_{"fluid"};

@@ -11,6 +11,7 @@
 #include "manning.H"
 #include "nut.H"
 #include "vstar.H"
+#include "SectionHydraulics.H"
 #include "SummaryText.H"
 
 #include "dictionary/Dictionary.H"
@@ -169,7 +170,7 @@ std::vector<ChannelSection> sectionsAlongX(const ParticleSet& fluid, const OpenC
     {
         ChannelSection s;
         s.x = x0 + (k + 0.5) * in.sectionSpacing;
-        s.H = sv[k] / sectionArea;
+        s.H = in.sideWalls ? sectionDepth(sv[k] / in.sectionSpacing, in.width, in.sideSlope) : sv[k] / sectionArea;
         s.q = sq[k] / sectionArea;
         s.U = sv[k] > 0 ? sq[k] / sv[k] : 0;
         s.rho = sv[k] > 0 ? smass[k] / sv[k] : 0;
@@ -178,48 +179,94 @@ std::vector<ChannelSection> sectionsAlongX(const ParticleSet& fluid, const OpenC
     }
     return sections;
 }
+
+//- H, q, V, Rh, v*, n, ks and Fr of a wide channel: 2-D, or 3-D periodic across y.
+void wideHydraulics(OpenChannelResult& r, const ParticleSet& fluid, const OpenChannelInputs& in)
+{
+    using namespace openChannel;
+    const ChannelMeans means = channelMeans(fluid, in.length, in.width);
+    r.H = means.H;
+    r.q = means.q;
+    r.V = means.V;
+    // Unit width of a wide channel: Rh = H (Eq. 10)
+    r.Rh = hydraulicRadius(Section::wideChannel(), r.H);
+    r.vstar = vstar(r.Rh, in.S0, in.g);
+    r.n = r.V > 0 ? manningN(r.Rh, in.S0, r.V) : 0;
+    r.ks = r.n > 0 ? ksFromNStrickler(r.n, in.g) : 0;
+    r.Fr = froude(r.V, r.H, in.g);
+}
 } // namespace
 
 OpenChannelResult analyseOpenChannel(const ParticleSet& fluid, const OpenChannelInputs& in)
 {
     using namespace openChannel;
     OpenChannelResult r;
-    const ChannelMeans means = channelMeans(fluid, in.length, in.width);
-    r.H = means.H;
-    r.q = means.q;
-    r.V = means.V;
-    // 2-D: unit width of a wide channel, Rh = H; 3-D rectangular: B H/(B + 2H) (Eq. 10)
-    r.Rh = hydraulicRadius(in.rectangular ? Section::rectangular(in.width) : Section::wideChannel(), r.H);
-    r.vstar = vstar(r.Rh, in.S0, in.g);
-    r.n = r.V > 0 ? manningN(r.Rh, in.S0, r.V) : 0;
-    r.ks = r.n > 0 ? ksFromNStrickler(r.n, in.g) : 0;
+    if (in.sideWalls) sectionHydraulics(r, fluid, in);
+    else wideHydraulics(r, fluid, in);
     r.Da = Da(in.dx, r.H);
     r.alpha = in.alpha;
     r.Crough = in.Crough;
     r.CalphaDaDesign = Calpha(CalphaLaw{in.CalphaSlope, in.CalphaIntercept}, in.alpha) * r.Da;
-    r.Fr = froude(r.V, r.H, in.g);
 
-    const double zFirst = firstLayerHeight(fluid, in.dx, r.H);
-    r.profile = layerProfile(fluid, in.dx, r.H, zFirst);
+    // With side walls the profile is the centreline's.
+    const ParticleSet band = in.sideWalls ? centrelineBand(fluid, volumeMeanY(fluid), 0.75 * in.dx) : ParticleSet();
+    const ParticleSet& profiled = in.sideWalls ? band : fluid;
+    const double zFirst = firstLayerHeight(profiled, in.dx, r.H);
+    r.profile = layerProfile(profiled, in.dx, r.H, zFirst);
     addEddyViscosity(r.profile, r.H, in.S0, in.g);
     fitProfile(r, in, zFirst);
     r.Ce = measuredCe(r, in);
     r.sections = sectionsAlongX(fluid, in);
+    if (in.dimension == 3)
+    {
+        const CrossSectionResult hydraulics = r.cross;
+        const double zEdge = std::max(0.0, firstLayerHeight(fluid, in.dx, r.H) - 0.5 * in.dx);
+        r.cross = measureCrossSection(fluid, in.length, in.dx, zEdge);
+        r.cross.B = in.sideWalls ? hydraulics.B : in.width;
+        r.cross.sideSlope = hydraulics.sideSlope;
+        r.cross.A = in.sideWalls ? hydraulics.A : r.H * in.width;
+        r.cross.P = in.sideWalls ? hydraulics.P : in.width;
+        r.cross.Q = in.sideWalls ? hydraulics.Q : r.q * in.width;
+        r.cross.bedShareDesign = in.bedShareDesign;
+        r.cross.sideWalls = in.sideWalls;
+    }
     return r;
 }
+
+namespace
+{
+//- 3-D: the section and the shear split (q is Q/B there, Rh A/P, the profile
+//  and its fit the centreline's).
+void putSectionKeys(SummaryText& summary, const CrossSectionResult& c)
+{
+    summary.put("B", c.B, "bottom width (m): the section's, or the period across y of a wide channel");
+    summary.put("sideSlope", c.sideSlope, "side slope m, horizontal per vertical (-)");
+    summary.put("A", c.A, "flow area: fluid volume / L (m^2)");
+    summary.put("P", c.P, "wetted perimeter B + 2 H sqrt(1 + m^2) (m), Eq. H5");
+    summary.put("Q", c.Q, "discharge (m^3/s)");
+    summary.put("yCentre", c.yCentre, "the section's axis: volume-weighted mean y (m)");
+    summary.put("bedShare", c.bedShare, "bed's share of the walls' friction force, measured (0: not measured)");
+    if (c.bedShareDesign >= 0) summary.put("bedShareDesign", c.bedShareDesign, "system/channelDesign's bedShare (Eq. H8)");
+    if (c.wallShear)
+        summary.put("frictionBalance", c.frictionBalance, "friction drag / weight along the flow (1: uniform flow)");
+}
+} // namespace
 
 std::string openChannelSummaryText(const OpenChannelResult& r, const std::string& timeName, const std::string& function)
 {
     SummaryText summary(function, timeName);
     const auto put = [&](const char* k, double v, const char* c) { summary.put(k, v, c); };
-    put("H", r.H, "depth: fluid volume / (L B) (m)");
-    put("V", r.V, "mean velocity q/H (m/s)");
-    put("q", r.q, "discharge per unit width (m^2/s)");
-    put("Rh", r.Rh, "hydraulic radius (m)");
+    // With side walls some keywords mean the section's (the 2-D texts unchanged).
+    const bool walls = r.cross.sideWalls;
+    put("H", r.H, walls ? "depth: (B + m H) H = A, the fluid volume / L (m), Eq. H5" : "depth: fluid volume / (L B) (m)");
+    put("V", r.V, walls ? "mean velocity Q/A (m/s)" : "mean velocity q/H (m/s)");
+    put("q", r.q, walls ? "discharge per unit of the bottom width Q/B (m^2/s)" : "discharge per unit width (m^2/s)");
+    put("Rh", r.Rh, walls ? "hydraulic radius A/P (m)" : "hydraulic radius (m)");
     put("vstar", r.vstar, "friction velocity sqrt(g Rh S0) (m/s), Eq. 10");
     put("n", r.n, "Manning n from V, Rh, S0 (Eq. 11)");
     put("ks", r.ks, "Nikuradse ks from n, Strickler (Eq. 15) (m)");
-    put("a", r.a, "log-law fit slope, u = a ln(z/ks) + b (Eq. 19) (m/s)");
+    put("a", r.a, walls ? "the centreline's log-law fit slope, u = a ln(z/ks) + b (Eq. 19) (m/s)"
+                        : "log-law fit slope, u = a ln(z/ks) + b (Eq. 19) (m/s)");
     put("b", r.b, "log-law fit intercept (m/s)");
     put("aOverVstar", r.aOverVstar, "a / vstar (1/kappa = 2.5 on the criterion)");
     put("Ce", r.Ce, "effective distance / dx from Eq. 23 (0: not solvable)");
@@ -229,14 +276,16 @@ std::string openChannelSummaryText(const OpenChannelResult& r, const std::string
     put("CalphaDaDesign", r.CalphaDaDesign, "Calpha Da of the calibration's Eq. 29 at this alpha and Da");
     put("alpha", r.alpha, "artificial viscosity coefficient of the run (Eq. 3)");
     put("Crough", r.Crough, "the bed's C_rough (Eq. 9)");
-    put("Fr", r.Fr, "Froude number V / sqrt(g H)");
-    put("logLawRms", r.logLawRmsDeviation, "RMS of (u - u_logLaw)/V over the fit range (Eq. 12)");
+    put("Fr", r.Fr, walls ? "Froude number V / sqrt(g A/T)" : "Froude number V / sqrt(g H)");
+    put("logLawRms", r.logLawRmsDeviation, walls ? "RMS of the centreline's (u - u_logLaw)/V over the fit range (Eq. 12)"
+                                                 : "RMS of (u - u_logLaw)/V over the fit range (Eq. 12)");
     if (r.snapshots > 1)
     {
         put("averagedFrom", r.averagedFrom, "postProcess -average: first time of the time average (s)");
         put("snapshots", r.snapshots, "time folders averaged");
     }
     put("zFitFrom", r.zFitFrom, "lower end of the fit range (m): 0.1 H or above the friction layer");
+    if (r.cross.B > 0) putSectionKeys(summary, r.cross);
     return summary.str();
 }
 } // namespace sphFoam

@@ -10,8 +10,18 @@
 //                 Ce = d_e/dx from Eq. 23 with the patch's C_rough, Da = dx/H, the measured
 //                 Calpha Da = v*/a (Eq. 28) and the calibration's (Eqs. 29-30),
 //                 Fr = V/sqrt(g H), and the RMS deviation of u(z) from the log law (Eq. 12).
+// 3-D (dimension 3): the cross-section u(y, z) and the width profile h(y), q(y)
+// (CrossSection.H). With side walls (sideWalls: a rectangular or trapezoidal
+// section of bottom width B = width, side slope m) the hydraulics are the
+// section's (SectionHydraulics.H: A = sum V_i / L, H from A = (B + m H) H,
+// Rh = A/P, V = Q/A, q = Q/B, Fr with the hydraulic depth A/T) and the profile
+// u(z), its fit and its log-law RMS are the centreline's (the particles within
+// 0.75 dx of the section's axis), against the same log law as in 2-D (Eq. 12
+// with the section's v* and ks); without (periodic across y) the 2-D formulas
+// with B the period.
 #pragma once
 
+#include "CrossSection.H"
 #include "ParticleSet.H"
 #include "openChannelConstants.H"
 
@@ -24,7 +34,10 @@ struct OpenChannelInputs
 {
     double length = 0;        //!< periodic length L along x (or the analysed reach)
     double width = 1;         //!< B (1 in 2-D)
-    bool rectangular = false; //!< 3-D channel with side walls: Rh = B H/(B + 2H)
+    int dimension = 2;        //!< 3: the cross-section is measured
+    bool sideWalls = false;   //!< 3-D channel with side walls: the section's hydraulics (Eq. H5)
+    double sideSlope = 0;     //!< their slope m, horizontal per vertical (0: rectangular)
+    double bedShareDesign = -1;   //!< system/channelDesign's bedShare (-1: none)
     double dx = 0;
     double S0 = 0;            //!< bed slope tan(theta)
     double g = openChannel::gravity;   //!< |g| of the case (constant/g): every g of the formulas
@@ -59,6 +72,7 @@ struct OpenChannelResult
     double logLawRmsDeviation = 0;//!< RMS of (u - u_logLaw)/V over the fit range
     std::vector<ProfilePoint> profile;
     std::vector<ChannelSection> sections;
+    CrossSectionResult cross;     //!< 3-D only
 };
 
 OpenChannelResult analyseOpenChannel(const ParticleSet& fluid, const OpenChannelInputs& in);

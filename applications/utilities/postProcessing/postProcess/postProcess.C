@@ -17,6 +17,7 @@
 #include "log/Banner.H"
 
 #include <iostream>
+#include <set>
 
 namespace
 {
@@ -36,14 +37,16 @@ std::string synopsis()
     return s;
 }
 
-//- -func, and the postProcess options each function has always had.
+//- -func, and the postProcess options each function has always had (an
+//  option two functions read, -average, -reach, is listed with the first).
 void addOptions(ArgList& args)
 {
     args.addOption("func", "name", "function to run: " + functionObjectTypeNames() + " (or 'name(key=value, ...)')");
+    std::set<std::string> added;
     for (const auto& t : functionObjectTypes())
         for (const auto& o : t.options)
         {
-            if (!o.commandLine) continue;
+            if (!o.commandLine || !added.insert(o.keyword).second) continue;
             if (o.kind == FunctionObjectOption::Kind::switchOption) args.addBoolOption(o.keyword, t.name + ": " + o.help);
             else args.addOption(o.keyword, o.argName, t.name + ": " + o.help);
         }
