@@ -188,9 +188,11 @@ std::vector<Wall> ChannelBlock::walls() const
     };
     if (periodicAcross) return {wall("channel bed", bedPatch, dvec(x0, yStart, 0), dvec(0, width, 0), "width")};
     const double m = sideSlope;
+    // A side wall's reach: wallTop when given, else its slope (or width) to the domain's top.
+    const char* side = dict->found("wallTop") ? "wallTop" : section == "trapezoidal" ? "sideSlope" : "width";
     return {wall("channel bed", bedPatch, dvec(x0, -y0, 0), dvec(0, 2 * y0, 0), "width"),
-            wall("channel side wall y < 0", wallPatch, dvec(x0, -y0, 0), dvec(0, -m * wallTop, wallTop), "wallTop"),
-            wall("channel side wall y > 0", wallPatch, dvec(x0, y0, 0), dvec(0, m * wallTop, wallTop), "wallTop")};
+            wall("channel side wall y < 0", wallPatch, dvec(x0, -y0, 0), dvec(0, -m * wallTop, wallTop), side),
+            wall("channel side wall y > 0", wallPatch, dvec(x0, y0, 0), dvec(0, m * wallTop, wallTop), side)};
 }
 
 FluidBlock ChannelBlock::block() const

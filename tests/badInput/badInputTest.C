@@ -72,6 +72,8 @@ std::set<std::string> snapshot(const fs::path& dir)
 const char* tank = "validation/hydrostaticTank2D";
 const char* channel = "openChannel/periodicChannel2D";
 const char* inflowChannel = "openChannel/inflowChannel2D";   // an inlet at x = 0, the outlet at x = 12
+const char* rectangularChannel = "openChannel/rectangularChannel3D";   // the channel block (3-D)
+const char* trapezoidalChannel = "openChannel/trapezoidalChannel3D";
 const char* damBreak = "damBreak/damBreak2D";   // system/decomposeParDict: 2 subdomains, balanced along x
 
 //- decomposePar run on the case first (for the classes reconstructPar or a second decomposePar refuses).
@@ -160,6 +162,12 @@ std::vector<BadInput> catalogue()
          {"blockParticlesDict:", "keyword 'upper'", "must exceed its lower bound along z"}},
         {"fluidBlockLongerThanPeriod", channel, "blockParticles", [](const CaseRunner& c) { replace(c, "system/blockParticlesDict", "($length 0 $fluidTop)", "(3 0 $fluidTop)"); },
          {"blockParticlesDict:", "keyword 'max'", "longer along x", "than the period"}},
+        {"channelDepthNotWholeDx", rectangularChannel, "blockParticles", [](const CaseRunner& c) { replace(c, "system/blockParticlesDict", "depth       $H;", "depth       0.95;"); },
+         {"blockParticlesDict:", "keyword 'depth'", "whole number of dx"}},
+        {"channelWallPatchIsTheBed", trapezoidalChannel, "blockParticles", [](const CaseRunner& c) { replace(c, "system/blockParticlesDict", "wallPatch   walls;", "wallPatch   bed;"); },
+         {"blockParticlesDict:", "keyword 'wallPatch'", "separate patches"}},
+        {"channelWallsOutsideDomain", trapezoidalChannel, "blockParticles", [](const CaseRunner& c) { replace(c, "system/blockParticlesDict", "($length $domainSideUpper $domainTop)", "($length 3 $domainTop)"); },
+         {"blockParticlesDict:", "keyword 'sideSlope'", "wall 'channel side wall y > 0' outside the domain box", "extend the domain's upper bound"}},
         {"bedShorterThanPeriod", channel, "blockParticles", [](const CaseRunner& c) { replace(c, "system/blockParticlesDict", "((0 0 0) ($length 0 0))", "((0 0 0) (1 0 0))"); },
          {"blockParticlesDict:", "keyword 'min'", "fluid block 'water' has no wall below it", "the bed over the whole period"}},
         {"tankFloorWithAGap", tank, "blockParticles", [](const CaseRunner& c) {

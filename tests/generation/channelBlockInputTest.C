@@ -70,6 +70,9 @@ std::vector<Refusal> refusals()
         {"bedOutsideTheDomain", "section rectangular;\nwidth 2;\ndepth 1;", "width", "outside the domain box",
          [](ChannelCase& c) { c.yUpper = 1; }},
         {"wallsAboveTheDomain", base, "wallTop", "outside the domain box", [](ChannelCase& c) { c.zUpper = 1.2; }},
+        // Without wallTop the walls reach the domain's top: their slope takes them past y = 3.
+        {"slopedWallsOutsideTheDomain", "section trapezoidal;\nwidth 2;\nsideSlope 1.5;\ndepth 1;", "sideSlope",
+         "outside the domain box", [](ChannelCase& c) { c.yUpper = 3; c.yLower = -3; }},
         {"waterAboveTheDomain", "section rectangular;\nwidth 2;\ndepth 1;", "depth", "the domain's top",
          [](ChannelCase& c) { c.zUpper = 0.9; }},
     };
