@@ -30,7 +30,7 @@ sphfoam_test_dir(core sphFoamCore)
 sphfoam_test_dir(io sphFoamIO)
 sphfoam_test_dir(particles sphFoamParticles)
 # blockParticles' generators (the channel block), without the application.
-sphfoam_test_dir(generation sphFoamGeneration)
+sphfoam_test_dir(generation sphFoamGeneration sphFoamOpenChannel)
 sphfoam_test_dir(openfoam sphFoamCore)
 sphfoam_test_dir(sph sphFoamSolver)
 

@@ -27,6 +27,7 @@ struct ChannelCase
     std::string channel;   //!< the channel sub-dictionary's body (none when empty)
     std::string extra;     //!< more top-level entries (fluid, walls)
     int dimension = 3;
+    std::map<std::string, std::string> files;   //!< more files (path in the case: text), or a blockParticlesDict of its own
     fs::path dir;
 
     explicit ChannelCase(const std::string& name)
@@ -61,6 +62,7 @@ struct ChannelCase
             << "FoamFile { version 2.0; format ascii; class uniformDimensionedVectorField; object g; }\n"
                "dimensions [0 1 -2 0 0 0 0];\nvalue (0.0981 0 -9.8095);\n";
         std::ofstream(dir / "system/blockParticlesDict") << dictText();
+        for (const auto& [path, text] : files) std::ofstream(dir / path) << text;
         return generateBlockParticles(dir);
     }
 };

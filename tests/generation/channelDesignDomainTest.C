@@ -1,0 +1,76 @@
+// channelDesign and the channel block together, as the 3-D tutorials use them:
+// for rectangular and trapezoidal designs over a range of widths and slopes,
+// the blockParticlesDict of the tutorials (every size from system/channelDesign)
+// builds, every particle lies in the design's domain box (domainSideLower/Upper
+// across the width: the walls to the domain's top and 3 h more), the water's
+// area is the design's A (Manning's normal depth) to within half a particle,
+// and the count is the design's estimate to within its per-layer rounding.
+#include "ChannelCase.H"
+
+#include "ChannelDesignDict.H"
+
+#include <cmath>
+
+using namespace sphFoam;
+using sphFoam::test::ChannelCase;
+
+namespace
+{
+struct Section
+{
+    const char* name;
+    const char* section;
+    double width, sideSlope;
+};
+
+class ChannelFromDesign : public ::testing::TestWithParam<Section> {};
+
+void PrintTo(const Section& s, std::ostream* os) { *os << s.name; }
+
+// The tutorials' blockParticlesDict (tutorials/openChannel/*Channel3D).
+const char* blockParticlesDict = R"(FoamFile { version 2.0; format ascii; class dictionary; object blockParticlesDict; }
+#include "channelDesign"
+dimension 3;
+domain { lower (0 $domainSideLower $domainBottom); upper ($length $domainSideUpper $domainTop); periodic (x); }
+channel
+{
+    section $section; width $B; sideSlope $sideSlope; depth $H;
+    velocityProfile { type logLaw; a $a; b $b; ks $ks; }
+}
+)";
+} // namespace
+
+TEST_P(ChannelFromDesign, buildsInsideItsDomainWithTheDesignsArea)
+{
+    const Section& s = GetParam();
+    std::string inputs = std::string("section ") + s.section + "; width " + formatScalar(s.width) + "; ";
+    if (s.sideSlope > 0) inputs += "sideSlope " + formatScalar(s.sideSlope) + "; ";
+    inputs += "q 2; S0 0.01; n 0.02; walls { n 0.014; } alpha 0.0025; lengthOverH 1.5;";
+    const auto d = openChannel::designFromDictionary(Dictionary::parse(inputs, "channelDesignDict"), ".");
+
+    ChannelCase c(std::string("design-") + s.name);
+    c.files = {{"system/channelDesign", openChannel::designDictText(d)}, {"system/blockParticlesDict", blockParticlesDict}};
+    const GeneratedCase g = c.generate();
+
+    const SceneParameters& box = g.scene;
+    EXPECT_NEAR(box.upper.y, -box.lower.y, 1e-12);
+    for (const ParticleSet* set : {&g.fluid, &g.boundary})
+        for (const dvec& x : set->x)
+            for (int a : {1, 2})   // x is periodic
+            {
+                EXPECT_GE(x[a], box.lower[a] - 1e-9) << set->name << " axis " << a;
+                EXPECT_LE(x[a], box.upper[a] + 1e-9) << set->name << " axis " << a;
+            }
+    const double dx = d.dx, slice = double(g.fluid.size()) / double(d.run.nx);
+    EXPECT_NEAR(slice, d.A / (dx * dx), 0.5 + 1e-6) << "the water's area against the design's A = " << d.A;
+    EXPECT_NEAR(double(g.fluid.size()), d.run.nParticles, 0.5 * double(d.run.nx * d.run.nz));
+    EXPECT_EQ(g.patches, (std::vector<std::string>{"bed", "walls"}));
+}
+
+INSTANTIATE_TEST_SUITE_P(Sections, ChannelFromDesign,
+    ::testing::Values(Section{"rectangleNarrow", "rectangular", 1, 0}, Section{"rectangle", "rectangular", 4, 0},
+                      Section{"rectangleWide", "rectangular", 10, 0},
+                      Section{"trapezoidSteep", "trapezoidal", 1, 0.5},
+                      Section{"trapezoid", "trapezoidal", 2, 1.5}, Section{"trapezoidFlat", "trapezoidal", 1, 3},
+                      Section{"trapezoidNarrowBed", "trapezoidal", 0.5, 1.5}),
+    [](const ::testing::TestParamInfo<Section>& i) { return std::string(i.param.name); });
