@@ -236,3 +236,20 @@ TEST(ChannelBlock, periodicAcrossTheWidthEqualsTheTwoDimensionalChannel)
     // 6e-3 at the bed (cs 40 m/s), 3e-3 on average over the depth.
     EXPECT_NEAR(volume2 / 1.5, 1.0 - 3e-3, 1e-3);
 }
+
+// A uniform start: every particle at the given velocity, hydrostatic below the
+// surface depth + dx/2 (the 2-D box's fluidTop), as a box block's.
+TEST(ChannelBlock, uniformVelocityAndHydrostaticStart)
+{
+    ChannelCase k("uniform");
+    k.channel = std::string(trapezoid) + " velocity (2.5 0 0);";
+    const GeneratedCase c = k.generate();
+    for (std::size_t i = 0; i < c.fluid.size(); ++i)
+    {
+        EXPECT_EQ(c.fluid.U[i].x, real(2.5));
+        EXPECT_EQ(c.fluid.U[i].y, 0);
+        EXPECT_NEAR(c.fluid.p[i], 1000 * 9.8095 * (1.05 - c.fluid.x[i].z), 1e-3);   // float pressure of ~1e4 Pa
+        EXPECT_EQ(c.fluid.patch[i], -1);
+        EXPECT_EQ(c.fluid.id[i], std::int64_t(i));
+    }
+}
