@@ -58,15 +58,16 @@ ParticleSet walls()
 //- The fluid lattice, u along x growing with z and a small cross flow; its
 //  masses vary so that m_i counts. jitter: each particle off its lattice
 //  point by up to that many dx.
-ParticleSet fluid(double jitter = 0.3)
+ParticleSet fluid(double jitter = 0.5)
 {
     ParticleSet f("fluid");
     for (int i = 0; i < int(std::lround(L / dx)); ++i)
         for (int j = 0; j < int(std::lround(B / dx)); ++j)
             for (int k = 0; k < int(std::lround(H / dx)); ++k)
             {
-                // Off the lattice: the distances to the walls spread, so a range
-                // off by a few % changes who touches them.
+                // Off the lattice (0.5 dx: the layers' distances to the walls
+                // fill [0, 2 dx], most near the ends, so a range off by 2 %
+                // changes who touches them).
                 const auto off = [&](int axis) { return jitter * dx * std::sin(12.9898 * (i + 31 * j + 977 * k) + 78.233 * axis); };
                 const dvec x((i + 0.5) * dx + off(0), (j + 0.5) * dx + off(1), (k + 0.5) * dx + off(2));
                 const rvec U(real(1 + 3 * x.z + 0.5 * x.y), real(0.1 * std::sin(7 * x.x)), real(0.05 * (j - 4.5)));
@@ -127,7 +128,7 @@ void expectFormula(const SceneParameters& s, double jitter)
 TEST(WallShear, frictionForcePerPatchIsTheFormulaWithinTheLennardJonesRange)
 {
     const SceneParameters s = scene(0.03, 0.006, "lennardJones");
-    expectFormula(s, 0.3);
+    expectFormula(s, 0.5);
     expectFormula(s, 0);
     // On the lattice, within r0 = dx: the first layer above the bed (10 x 12
     // particles) and the first column beside each wall (2 x 12 x 6); the
@@ -151,7 +152,7 @@ TEST(WallShear, frictionForcePerPatchIsTheFormulaWithinTheLennardJonesRange)
 
 TEST(WallShear, frictionForcePerPatchIsTheFormulaWithinTheKernelRange)
 {
-    expectFormula(scene(0.01, 0.02, "kernel"), 0.3);
+    expectFormula(scene(0.01, 0.02, "kernel"), 0.5);
 }
 
 // The weight along the flow per unit length, against which the drag balances.
