@@ -99,7 +99,9 @@ void OpenChannelFunction::printHeader() const
     std::cout << ", C_rough " << inputs_.Crough << "\n\n"
               << std::setw(10) << "Time" << std::setw(10) << "H" << std::setw(10) << "q" << std::setw(10) << "V"
               << std::setw(10) << "n" << std::setw(10) << "a/v*" << std::setw(10) << "Ce" << std::setw(12)
-              << "logLawRms" << std::endl;
+              << "logLawRms";
+    if (wallShear_) std::cout << std::setw(10) << "bedShare" << std::setw(10) << "design";
+    std::cout << std::endl;
 }
 
 OpenChannelResult OpenChannelFunction::analyse(const ParticleSet& f, int snapshots) const
@@ -189,6 +191,7 @@ void OpenChannelFunction::report(const std::string& label, const OpenChannelResu
     os << std::setw(10) << label << std::setprecision(4) << std::setw(10) << r.H << std::setw(10) << r.q
        << std::setw(10) << r.V << std::setw(10) << r.n << std::setw(10) << r.aOverVstar << std::setw(10) << r.Ce
        << std::setw(12) << r.logLawRmsDeviation;
+    if (wallShear_) os << std::setw(10) << r.cross.bedShare << std::setw(10) << r.cross.bedShareDesign;
     std::cout << os.str() << std::endl;
 }
 } // namespace sphFoam
