@@ -26,14 +26,17 @@ void checkKeywords(const Dictionary& d)
             d.fatal(k, "is not a channel keyword: expects " + known);
 }
 
-void readSection(const Dictionary& d, ChannelBlock& c)
+void readSection(const Dictionary& d, const SceneParameters& s, ChannelBlock& c)
 {
     if (d.found("section") && !d.isDict("section") && d.get<std::string>("section") == "wide")
         d.fatal("section", "is wide, the 2-D design (a unit width of bed): a channel is a 3-D section, rectangular "
                            "or trapezoidal (channelDesignDict: section, width; or use a box block and a line bed in 2-D)");
     c.section = d.getWord("section", {"rectangular", "trapezoidal"});
-    c.width = d.getCheck<double>("width", [](double v) { return v > 0 && std::isfinite(v); },
-                                 "a positive bottom width B (m)");
+    // Periodic across, the width defaults to the domain's period (a 2-D design has no B).
+    const bool across = d.found("acrossWidth") && d.get<std::string>("acrossWidth") == "periodic";
+    c.width = !d.found("width") && across && s.periodic[1]
+        ? s.upper.y - s.lower.y
+        : d.getCheck<double>("width", [](double v) { return v > 0 && std::isfinite(v); }, "a positive bottom width B (m)");
     if (c.section == "trapezoidal")
         c.sideSlope = d.getCheck<double>("sideSlope", [](double v) { return v >= 0 && std::isfinite(v); },
                                          "a non-negative side slope m (horizontal per vertical, e.g. 1.5)");
@@ -136,7 +139,7 @@ ChannelBlock ChannelBlock::read(const Dictionary& top, const SceneParameters& s)
     ChannelBlock c;
     c.dict = &d;
     c.dx = s.dx;
-    readSection(d, c);
+    readSection(d, s, c);
     readAcross(top, d, s, c);
     readVelocity(d, c);
     const double fluidTop = c.depth + 0.5 * c.dx;

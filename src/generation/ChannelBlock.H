@@ -33,9 +33,11 @@
 // fluid particle r0 = dx (normal distance) from them; their particles lie on
 // the planes on the boundary lattice (Wall's rectangles: spacing
 // length/round(length/dxc)). The bed spans |y| <= y0 and keeps the corners.
-// acrossWidth periodic (rectangular only, width = the domain's y period):
-// no side walls, round(B/dx) rows at lower y + (j + 1/2) dx: the 2-D channel
-// repeated across the width.
+// acrossWidth periodic (rectangular only, width = the domain's y period, its
+// default there): no side walls, round(B/dx) rows at lower y + (j + 1/2) dx:
+// the 2-D channel repeated across the width (a 2-D design's case in 3-D:
+// domain { lower (0 0 $domainBottom); upper ($length $length $domainTop);
+// periodic (x y); }, channel { section rectangular; depth $H; acrossWidth periodic; }).
 // velocityProfile: u = a ln(d/ks) + b along x (LogLawProfile, >= 0), d the
 // distance to the nearest wall (the bed's z, or a side wall's normal distance).
 #pragma once

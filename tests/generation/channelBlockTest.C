@@ -207,6 +207,13 @@ TEST(ChannelBlock, periodicAcrossTheWidthEqualsTheTwoDimensionalChannel)
     const GeneratedCase c3 = three.generate();
 
     ASSERT_EQ(c3.patches, (std::vector<std::string>{"bed"}));
+    // The width defaults to the period: the same particles without it.
+    ChannelCase noWidth = three;
+    noWidth.dir += "-noWidth";
+    noWidth.channel = std::string("section rectangular; depth 1; acrossWidth periodic; ") + profile;
+    const GeneratedCase same = noWidth.generate();
+    ASSERT_EQ(same.fluid.size(), c3.fluid.size());
+    for (std::size_t i = 0; i < c3.fluid.size(); ++i) EXPECT_EQ(magSqr(same.fluid.x[i] - c3.fluid.x[i]), 0.0);
     ASSERT_EQ(c3.fluid.size(), 10 * c2.fluid.size());
     std::map<std::pair<long, long>, std::size_t> at;   // 2-D particle by (x, z) in dx/2
     for (std::size_t i = 0; i < c2.fluid.size(); ++i)
