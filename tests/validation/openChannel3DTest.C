@@ -1,0 +1,62 @@
+// The 3-D analysis through the applications, on the rectangular channel
+// tutorial (B/H = 2, bed and walls patches) run for 0.1 s with a wallShear
+// function object beside its steadyState: the function samples at the write
+// times (0, 0.05, 0.1) with no interval given; postProcess -func wallShear on
+// the written time gives the run's figures (the same particles, the same
+// code); postProcess -func openChannel writes the cross-section and the width
+// profile, whose sums are the section's A and Q, and reports the same
+// bedShare as wallShear beside the design's. Seconds, not a physics check:
+// the flow is 0.1 s old.
+#include "CaseRunner.H"
+
+#include "dictionary/Dictionary.H"
+#include "postProcessing/TableFile.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+using namespace sphFoam;
+
+TEST(OpenChannel3D, wallShearAtTheWriteTimesAndTheCrossSection)
+{
+    test::CaseRunner c("openChannel/rectangularChannel3D", "openChannel3D");
+    c.setEntry("system/controlDict", "endTime", "0.1");
+    c.setEntry("system/controlDict", "writeInterval", "0.05");
+    c.setEntry("system/controlDict", "startFrom", "startTime");
+    c.replaceText("system/controlDict", "functions\n{\n", "functions\n{\n    shear { type wallShear; }\n");
+    ASSERT_EQ(c.run("channelDesign"), 0) << c.logTail("channelDesign");
+    ASSERT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
+    setenv("OMP_NUM_THREADS", "1", 1);
+    ASSERT_EQ(c.run("sphFoam"), 0) << c.logTail("sphFoam");
+
+    const auto pp = c.dir() / "postProcessing";
+    for (const char* t : {"0", "0.05", "0.1"})
+        EXPECT_TRUE(std::filesystem::exists(pp / "shear" / t / "summary.dat")) << "no wallShear sample at " << t;
+    const Dictionary run = Dictionary::read(pp / "shear/0.1/summary.dat");
+    EXPECT_GT(run.get<double>("drag_bed"), 0);
+    EXPECT_GT(run.get<double>("drag_walls"), 0);
+    EXPECT_NEAR(run.get<double>("share_bed") + run.get<double>("share_walls"), 1, 1e-6);
+
+    ASSERT_EQ(c.run("postProcess", "-func wallShear -time 0.1"), 0) << c.logTail("postProcess");
+    const Dictionary post = Dictionary::read(pp / "wallShear/0.1/summary.dat");
+    for (const char* k : {"drag", "drag_bed", "drag_walls", "weight"})
+        EXPECT_NEAR(post.get<double>(k), run.get<double>(k), 1e-7 * std::abs(run.get<double>(k))) << k;
+
+    ASSERT_EQ(c.run("postProcess", "-func openChannel -time 0.1"), 0) << c.logTail("postProcess");
+    const Dictionary s = Dictionary::read(pp / "openChannel/0.1/summary.dat");
+    const Dictionary design = Dictionary::read(c.dir() / "system/channelDesign");
+    EXPECT_EQ(s.get<double>("B"), design.get<double>("B"));
+    EXPECT_EQ(s.get<double>("sideSlope"), 0);
+    EXPECT_NEAR(s.get<double>("bedShare"), post.get<double>("bedShare"), 1e-7);
+    EXPECT_NEAR(s.get<double>("bedShareDesign"), design.get<double>("bedShare"), 1e-7);
+    EXPECT_NEAR(s.get<double>("Rh"), s.get<double>("A") / s.get<double>("P"), 1e-6 * s.get<double>("Rh"));
+    // The tables add up to the section: sum h dx = A, sum u fill dx^2 = Q.
+    const double dx = design.get<double>("dx"), A = s.get<double>("A"), Q = s.get<double>("Q");
+    double a = 0, q = 0;
+    for (const auto& row : io::readTable(pp / "openChannel/0.1/width.dat").rows) a += row[1] * dx;
+    for (const auto& row : io::readTable(pp / "openChannel/0.1/crossSection.dat").rows) q += row[2] * row[3] * dx * dx;
+    EXPECT_NEAR(a, A, 1e-5 * A);
+    EXPECT_NEAR(q, Q, 1e-5 * Q);
+}
