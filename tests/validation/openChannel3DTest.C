@@ -5,7 +5,8 @@
 // the written time gives the run's figures (the same particles, the same
 // code); postProcess -func openChannel writes the cross-section and the width
 // profile, whose sums are the section's A and Q, and reports the same
-// bedShare as wallShear beside the design's. Seconds, not a physics check:
+// bedShare as wallShear beside the design's, and the bed's shear velocity at
+// the axis from wallShear's bins there. Seconds, not a physics check:
 // the flow is 0.1 s old.
 #include "CaseRunner.H"
 
@@ -59,4 +60,12 @@ TEST(OpenChannel3D, wallShearAtTheWriteTimesAndTheCrossSection)
     for (const auto& row : io::readTable(pp / "openChannel/0.1/crossSection.dat").rows) q += row[2] * row[3] * dx * dx;
     EXPECT_NEAR(a, A, 1e-5 * A);
     EXPECT_NEAR(q, Q, 1e-5 * Q);
+    // The centreline's shear velocity: the bed's (patch 0) bins of wallShear's
+    // perimeter.dat within dx of the axis, sqrt(tau / rho0).
+    double tau = 0;
+    int bins = 0;
+    for (const auto& row : io::readTable(pp / "wallShear/0.1/perimeter.dat").rows)
+        if (row[0] == 0 && std::abs(row[3] - s.get<double>("yCentre")) < dx) { tau += row[5]; ++bins; }
+    ASSERT_EQ(bins, 2);   // the columns either side of the axis (20 across the width)
+    EXPECT_NEAR(s.get<double>("vstarCentre"), std::sqrt(tau / bins / 1000), 1e-5 * s.get<double>("vstarCentre"));
 }

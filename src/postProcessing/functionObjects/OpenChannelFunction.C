@@ -82,6 +82,7 @@ OpenChannelFunction::OpenChannelFunction(const std::string& name, const Dictiona
     if (!reach_.wholeDomain) inputs_.length = reach_.x1 - reach_.x0;
     if (scene.dimension != 3) return;
     channelSection(inputs_, scene, c.caseDir);
+    rho0_ = scene.rho0;
     // The bed's share of the friction: the solver's friction term on the
     // particles (WallShear.H), against the walls of the start time.
     if (scene.anyFriction())
@@ -112,6 +113,14 @@ OpenChannelResult OpenChannelFunction::analyse(const ParticleSet& f, int snapsho
     r.cross.bedShare = w.bedShare;
     r.cross.frictionBalance = w.balance;
     r.cross.wallShear = true;
+    // The bed's shear at the axis: its bins within dx of it.
+    double tau = 0;
+    int bins = 0;
+    for (const PatchShear& p : w.patches)
+        for (const ShearBin& b : p.bins)
+            if (p.patch == w.bedPatch && std::abs(b.y - r.cross.yCentre) < inputs_.dx) { tau += b.tau; ++bins; }
+    r.cross.vstarCentre = bins && tau > 0 ? std::sqrt(tau / bins / rho0_) : 0;
+    r.cross.aOverVstarCentre = r.cross.vstarCentre > 0 ? r.a / r.cross.vstarCentre : 0;
     return r;
 }
 

@@ -48,6 +48,7 @@ private:
     OpenChannelInputs inputs_;
     ChannelReach reach_;
     std::unique_ptr<WallShear> wallShear_;   //!< 3-D with friction: the bed's share
+    double rho0_ = 1000;
     bool average_;
     //- average: the sampled times' particles, and the first and last time.
     ParticleSet pooled_{"fluid"};

@@ -38,6 +38,10 @@ struct CrossSectionResult
     double bedShare = 0;           //!< measured: the bed's share of the walls' friction force
     double bedShareDesign = -1;    //!< system/channelDesign's (Eq. H8); -1: no design
     double frictionBalance = 0;    //!< the friction's drag / the weight along the flow
+    //- sqrt(tau / rho0) of the bed's shear within dx of the axis (measured)
+    //  and the centreline fit's a over it (1/kappa = 2.5 for a log law of the
+    //  local shear)
+    double vstarCentre = 0, aOverVstarCentre = 0;
     bool wallShear = false;        //!< bedShare and frictionBalance were measured
     std::vector<CrossCell> cells;  //!< every cell of the rectangle the fluid spans, y slowest
     std::vector<WidthPoint> width;

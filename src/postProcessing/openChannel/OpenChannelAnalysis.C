@@ -247,8 +247,10 @@ void putSectionKeys(SummaryText& summary, const CrossSectionResult& c)
     summary.put("yCentre", c.yCentre, "the section's axis: volume-weighted mean y (m)");
     summary.put("bedShare", c.bedShare, "bed's share of the walls' friction force, measured (0: not measured)");
     if (c.bedShareDesign >= 0) summary.put("bedShareDesign", c.bedShareDesign, "system/channelDesign's bedShare (Eq. H8)");
-    if (c.wallShear)
-        summary.put("frictionBalance", c.frictionBalance, "friction drag / weight along the flow (1: uniform flow)");
+    if (!c.wallShear) return;
+    summary.put("frictionBalance", c.frictionBalance, "friction drag / weight along the flow (1: uniform flow)");
+    summary.put("vstarCentre", c.vstarCentre, "sqrt(tau/rho0) of the bed's friction within dx of the axis (m/s)");
+    summary.put("aOverVstarCentre", c.aOverVstarCentre, "the centreline fit's a / vstarCentre (1/kappa = 2.5)");
 }
 } // namespace
 

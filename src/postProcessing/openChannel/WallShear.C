@@ -38,6 +38,16 @@ dvec principalAxis(const std::vector<double>& y, const std::vector<double>& z)
     if ((std::abs(t.y) >= std::abs(t.z) ? t.y : t.z) < 0) t = -t;
     return t;
 }
+//- Where points s sit on a grid of dx: offset in [0, dx), the circular mean
+//  of s/dx (a lattice's lines exactly).
+double latticePhase(const std::vector<double>& s, double dx)
+{
+    const double twoPi = 2 * std::acos(-1.0);
+    double c = 0, n = 0;
+    for (const double v : s) { c += std::cos(twoPi * v / dx); n += std::sin(twoPi * v / dx); }
+    const double phase = std::atan2(n, c) / twoPi;
+    return (phase < 0 ? phase + 1 : phase) * dx;
+}
 } // namespace
 
 WallShear::WallShear(const SceneParameters& scene, const ParticleSet& boundary)
@@ -111,8 +121,9 @@ void WallShear::bin(PatchShear& ps, int side, const std::vector<Touch>& t, doubl
     const dvec direction = section ? principalAxis(y, z) : dvec(0, 0, 0);
     std::vector<double> s(y.size(), 0.0);
     for (std::size_t k = 0; k < y.size(); ++k) s[k] = direction.y * y[k] + direction.z * z[k];
-    // Bins of dx, the first touching particle in the middle of the first.
-    const double s0 = *std::min_element(s.begin(), s.end()) - 0.5 * dx;
+    // Bins of dx centred on the particles' lines (a lattice's columns or
+    // layers: the phase of s/dx, their circular mean), as the profile's layers.
+    const double s0 = latticePhase(s, dx) - 0.5 * dx;
     std::map<long, ShearBin> bins;
     for (std::size_t k = 0; k < s.size(); ++k)
     {
@@ -147,6 +158,7 @@ void WallShear::distribute(WallShearResult& r, const std::vector<Touch>& t, doub
 WallShearResult WallShear::evaluate(const ParticleSet& fluid, double length, int snapshots) const
 {
     WallShearResult r;
+    r.bedPatch = bedPatch_;
     const std::vector<Touch> t = touches(fluid, r, length);
     distribute(r, t, length, std::max(snapshots, 1));
     r.balance = r.weight != 0 ? r.drag / r.weight : 0;

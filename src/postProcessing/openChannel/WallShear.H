@@ -13,7 +13,8 @@
 // and its distribution along the patch: the touching particles on each side
 // of the section's axis (the fluid's volume-weighted mean y: one patch may be
 // both side walls) binned by dx along that side's direction in the y-z plane
-// (the principal axis of their (y, z)), tau(s) = -sum m a_f,x / (L dx) in each
+// (the principal axis of their (y, z); bins centred on the particles' lines,
+// their phase the circular mean of s/dx), tau(s) = -sum m a_f,x / (L dx) in each
 // bin (N/m^2), so that the bins add up to drag_p. In 2-D a patch is one bin
 // (per unit width).
 #pragma once
@@ -57,8 +58,9 @@ struct WallShearResult
     //- drag / weight: 1 in uniform flow when the friction carries all the
     //  shear (the Lennard-Jones walls add normal forces only, on average)
     double balance = 0;
-    //- The share of the patches named `bed` (else the first friction patch).
+    //- The share of the patch named `bed` (else the first friction patch).
     double bedShare = 0;
+    int bedPatch = -1;                 //!< that patch (-1: none)
 };
 
 class WallShear
