@@ -54,21 +54,24 @@ SPH_HD double gap(double l, int d, double cs)
 //- Visit the trimmed rows around cell c of the query at l (relative to the
 //  cell's lower corner, per axis): visit(const NeighbourRow&). reach = cells
 //  along each axis that R spans (ceil(R / cell size)).
-template<class Visit>
+//  UpperHalf: only the rows with dz > 0, or dz = 0 and dy >= 0 (the own row
+//  included: a symmetric pair loop takes the rows above whole and of its own
+//  row the positions after the query's, VectorPairLoop.H).
+template<bool UpperHalf = false, class Visit>
 SPH_HD void forEachTrimmedRow(const CellGrid& g, const int* cellStart, const int c[3], const double l[3], double R,
                               int reach, Visit&& visit)
 {
     using namespace trimmedRows;
     const double R2 = R * R;
     const int nx = g.n_[0], ny = g.n_[1];
-    const double csx = g.cs_[0];
-    for (int dz = -reach; dz <= reach; ++dz)
+    const double invCsx = g.inv_[0];
+    for (int dz = UpperHalf ? 0 : -reach; dz <= reach; ++dz)
     {
         int kz;
         double sz;
         if (!neighbourCell(g, 2, c[2], dz, kz, sz)) continue;
         const double ez = gap(l[2], dz, g.cs_[2]);
-        for (int dy = -reach; dy <= reach; ++dy)
+        for (int dy = UpperHalf && dz == 0 ? 0 : -reach; dy <= reach; ++dy)
         {
             int ky;
             double sy;
@@ -78,7 +81,9 @@ SPH_HD void forEachTrimmedRow(const CellGrid& g, const int* cellStart, const int
             if (d2 >= R2) continue;
             const double w = sqrt(d2 < R2 ? R2 - d2 : 0.0);
             // Cells along x that meet [x - w, x + w], always the query's own.
-            int lo = int(floor((l[0] - w) / csx)), hi = int(floor((l[0] + w) / csx));
+            // (times 1/cell size: a result one cell wider or narrower at a cell
+            // face is within the radius's margin, RowCursor::radiusMargin)
+            int lo = int(floor((l[0] - w) * invCsx)), hi = int(floor((l[0] + w) * invCsx));
             lo = lo < -reach ? -reach : (lo > 0 ? 0 : lo);
             hi = hi > reach ? reach : (hi < 0 ? 0 : hi);
             const int row = nx * (ky + ny * kz);

@@ -1,14 +1,17 @@
 // The symmetric fluid-fluid loop (half stencil, each pair once, per-thread sums)
-// against the gather loop (full stencil) on a disturbed lattice with random
-// velocities and densities: 2-D and 3-D, periodic or not (then with a wall),
-// each density diffusion, each viscosity. The rates agree to float summation order, the pair
-// counts exactly; again after a step has moved particles out of cell order,
-// and with 1 and 3 threads (the per-thread sums and their reduction).
+// and the vector loop (half the trimmed rows, W pairs a time: VectorPairLoop.H,
+// where this processor runs one) against the gather loop (full stencil) on a
+// disturbed lattice with random velocities and densities: 2-D and 3-D,
+// periodic or not (then with a wall), each kernel, each density diffusion,
+// each viscosity. The rates agree to float summation order, the pair counts
+// exactly; again after a step has moved particles out of cell order, and with
+// 1 and 3 threads (the per-thread sums and their reduction).
 #include "CellList.H"
 #include "CpuBackend.H"
 #include "ParticleSet.H"
 
 #include "sph/densityDiffusion/DensityDiffusion.H"
+#include "sph/kernels/CubicSpline.H"
 #include "sph/kernels/Gaussian.H"
 #include "sph/kernels/WendlandC2.H"
 #include "sph/kernels/WendlandC4.H"
@@ -22,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <string>
 
@@ -112,6 +116,30 @@ double maxAbs(const std::vector<real>& a)
     return m;
 }
 
+//- The vector loop against the gather loop's rates and limits.
+template<class Backend>
+void compareVector(Backend& b, const StepLimits& g, const std::vector<rvec>& accG, const std::vector<real>& drhoG,
+                   double aScale, double dScale)
+{
+    const StepLimits v = b.evaluate(Backend::PairLoop::vector);
+    const std::vector<rvec>& accV = b.acceleration();
+    const std::vector<real>& drhoV = b.densityRate();
+    EXPECT_EQ(v.pairs, g.pairs) << "vector loop: neighbours within the support";
+    double aErr = 0, dErr = 0;
+    for (std::size_t i = 0; i < accG.size(); ++i)
+    {
+        aErr = std::max(aErr, std::sqrt(double(magSqr(accV[i] - accG[i]))));
+        dErr = std::max(dErr, std::abs(double(drhoV[i]) - double(drhoG[i])));
+    }
+    std::printf("[vector (%s) vs gather] max |diff| / max |value|: acc %.2e, drho %.2e\n",
+                vectorIsaName(b.vectorIsa()).c_str(), aErr / aScale, dErr / dScale);
+    EXPECT_LT(aErr, 1e-5 * aScale) << "vector loop: acceleration, scale " << aScale;
+    EXPECT_LT(dErr, 1e-5 * dScale) << "vector loop: density rate, scale " << dScale;
+    EXPECT_NEAR(v.maxAcc, g.maxAcc, 1e-5 * g.maxAcc);
+    EXPECT_NEAR(v.maxMu, g.maxMu, 1e-5 * g.maxMu);
+    EXPECT_EQ(v.maxSpeed, g.maxSpeed);
+}
+
 template<class Backend>
 void compareLoops(Backend& b)
 {
@@ -145,6 +173,7 @@ void compareLoops(Backend& b)
         EXPECT_NEAR(sym.maxAcc, g.maxAcc, 1e-5 * g.maxAcc);
         EXPECT_NEAR(sym.maxMu, g.maxMu, 1e-5 * g.maxMu);
         EXPECT_EQ(sym.maxSpeed, g.maxSpeed);
+        if (b.vectorIsa() != VectorIsa::none) compareVector(b, g, accG, drhoG, aScale, dScale);
     }
     omp_set_num_threads(omp_get_num_procs());
 }
@@ -204,4 +233,31 @@ TEST(SymmetricPairLoop, matchesGatherWendlandC4)
 {
     checkAll<2, WendlandC4Kernel<2>>(false);
     checkAll<3, WendlandC4Kernel<3>>(true);
+}
+
+TEST(SymmetricPairLoop, matchesGatherCubicSpline)
+{
+    checkAll<2, CubicSplineKernel<2>>(true);
+    checkAll<3, CubicSplineKernel<3>>(false);
+}
+
+TEST(SymmetricPairLoop, vectorLoopIsThisProcessorsBest)
+{
+    // The run's loop is the vector one wherever the processor has AVX2 (every
+    // x86-64-v3 machine this build runs on): a silent fall-back to the scalar
+    // loop would pass every comparison above and cost the speed.
+    if (std::getenv("SPHFOAM_CPU_VECTOR")) GTEST_SKIP() << "SPHFOAM_CPU_VECTOR is set";
+#if defined(SPHFOAM_DOUBLE)
+    GTEST_SKIP() << "double build: scalar loop";
+#else
+    const SceneParameters s = scene(2, true, "none");
+    CpuBackend<2, GaussianKernel<2>, MonaghanArtificialViscosity, NoDensityDiffusion, NoFriction> b(
+        s, disturbedLattice(s, 3u), wall(s));
+    const VectorIsa expected = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw")
+                                       && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl")
+                                       && __builtin_cpu_supports("avx512cd")
+                                   ? VectorIsa::avx512
+                                   : VectorIsa::avx2;
+    EXPECT_EQ(vectorIsaName(b.vectorIsa()), vectorIsaName(expected));
+#endif
 }

@@ -1,9 +1,12 @@
 // The OpenMP back end: the fluid-fluid pairs once each over a half stencil of
 // cells (Newton's third law, per-thread sums, no atomics), then a loop over
 // fluid particles for the boundary terms, calling the SPH_HD pair evaluators of
-// src/sph (the fluid pair: FluidPair; the walls: WallInteraction). A gather
-// form of the fluid loop (full stencil, as the CUDA back end runs it) is kept
-// for tests. Template over the scene's options; the factory
+// src/sph (the fluid pair: FluidPair; the walls: WallInteraction). The run's
+// fluid loop is the vector one (vector/VectorPairLoop.H: the same terms on
+// SIMD lanes, over trimmed rows of cells of R/2) where the processor and the
+// build have it; the scalar symmetric loop is the reference (tests, and
+// SPHFOAM_CPU_VECTOR=off), and a gather form (full stencil, as the CUDA back
+// end runs it) is kept for tests. Template over the scene's options; the factory
 // (CpuBackendFactory.C, CpuInstantiations.H) picks one instantiation of those
 // backends/common/CompiledOptions.H lists.
 #pragma once
@@ -14,6 +17,7 @@
 #include "PreviousState.H"
 #include "CompiledOptions.H"
 #include "WallTables.H"
+#include "vector/VectorPairDriver.H"
 
 #include "solver/Backend.H"
 #include "case/SceneParameters.H"
@@ -27,6 +31,8 @@
 #include "sph/pair/FluidPair.H"
 
 #include <omp.h>
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -42,7 +48,7 @@ public:
     CpuBackend(const SceneParameters& scene, ParticleSet fluid, const ParticleSet& boundary)
         : scene_(scene), pair_(makePair<Kernel, Viscosity, Diffusion>(scene)), walls_(makeWallTables(scene)),
           eos_(scene.rho0, scene.cs, scene.gamma), fluid_(std::move(fluid)),
-          g_(real(scene.g.x), real(scene.g.y), real(scene.g.z))
+          g_(real(scene.g.x), real(scene.g.y), real(scene.g.z)), vector_(scene, pair_)
     {
         grid_ = CellGrid(scene.lower, scene.upper, scene.interactionRadius(), scene.dimension, scene.periodic);
         grid_.wrap(fluid_.x);
@@ -50,7 +56,16 @@ public:
         wall_ = WallInteraction<Friction>{walls_.lj.data(), walls_.ljRange2, walls_.template frictionTerm<Friction>()};
         boundaryX_ = boundary.x;
         boundaryPatch_ = boundary.patch;
-        boundaryCells_.build(boundaryX_, grid_);   // static: indexed once
+        // The walls' own cells: their reach (r0, the friction ranges: ~dx) is
+        // a fraction of the kernel's, and the boundary is a surface, so cells
+        // of the reach visit ~(R/reach)^2 fewer candidates than cells of R
+        // (not below R/4: the cells' count stays within 64 times the fluid's).
+        // The margin covers the float rounding of r^2 at the reach.
+        const double wallCell = std::max(std::sqrt(walls_.template reach2<Friction>()) * (1 + 1e-5),
+                                         scene.interactionRadius() / 4);
+        wallGrid_ = CellGrid(scene.lower, scene.upper, std::min(wallCell, scene.interactionRadius()), scene.dimension,
+                             scene.periodic);
+        boundaryCells_.build(boundaryX_, wallGrid_);   // static: indexed once
         const std::size_t n = fluid_.size();
         x0_.resize(n); v0_.resize(n); rho0_.resize(n);
         acc_.resize(n); drho_.resize(n); points_.resize(n);
@@ -61,33 +76,37 @@ public:
 
     std::string name() const override { return instantiationName<Dim, Kernel, Viscosity, Diffusion, Friction>("cpu"); }
 
+    //- The instruction set of the run's pair loop (off: the scalar loop).
+    VectorIsa vectorIsa() const { return vector_.isa(); }
+
     //- The fluid-fluid loop of a force evaluation:
+    //  vector     each unordered pair once over half the trimmed rows, W pairs
+    //             at a time (vector/VectorPairLoop.H). The run's loop where
+    //             compiled and the processor runs it (vectorIsa()).
     //  symmetric  each unordered pair once over the half stencil (HalfStencil.H),
-    //             added to both particles (Newton's third law): half the pair
-    //             evaluations. The run's loop.
+    //             added to both particles (Newton's third law): the scalar
+    //             reference, and the run's loop without a vector one.
     //  gather     each particle over its full stencil, adding to itself only: the
     //             CUDA back end's form, kept to test the symmetric loop against.
     //  Same rates up to float summation order, same pair counts.
-    enum class PairLoop { symmetric, gather };
+    enum class PairLoop { vector, symmetric, gather };
 
-    StepLimits evaluate() override { return evaluate(PairLoop::symmetric); }
+    StepLimits evaluate() override { return evaluate(vector_.enabled() ? PairLoop::vector : PairLoop::symmetric); }
 
     StepLimits evaluate(PairLoop loop)
     {
-        const int n = int(fluid_.size());
-        fluidCells_.build(fluid_.x, grid_);
-
-        #pragma omp parallel for schedule(static)
-        for (int i = 0; i < n; ++i)
+        if (loop == PairLoop::vector && !vector_.enabled())
+            throw FatalError("CpuBackend: no vector pair loop in this build or on this processor");
+        StepLimits limits;
+        if (loop == PairLoop::vector) limits = evaluateVector();
+        else
         {
-            const real rho = fluid_.rho[i];
-            const real p = eos_.pressure(rho);
-            fluid_.p[i] = p;
-            const real m = fluid_.mass[i];
-            points_[i] = FluidPoint{fluid_.U[i], rho, p / (rho * rho), eos_.soundSpeed(rho), m, m / rho};
+            const int n = int(fluid_.size());
+            fluidCells_.build(fluid_.x, grid_);
+            #pragma omp parallel for schedule(static)
+            for (int i = 0; i < n; ++i) setPoint(i);
+            limits = loop == PairLoop::symmetric ? evaluateSymmetric() : evaluateGather();
         }
-
-        StepLimits limits = loop == PairLoop::symmetric ? evaluateSymmetric() : evaluateGather();
         limits.maxAcc = std::sqrt(limits.maxAcc);
         limits.maxSpeed = std::sqrt(limits.maxSpeed);
         return limits;
@@ -119,15 +138,17 @@ public:
         for (int i = 0; i < n; ++i) { fluid_.U[i] *= f; v0_[i] *= f; }
     }
 
+    //- The fluid into the cell order of the run's pair loop's cell list.
     void reorder() override
     {
-        fluidCells_.build(fluid_.x, grid_);
-        const std::vector<int>& order = fluidCells_.order();
+        CellList& cells = vector_.enabled() ? vector_.cells() : fluidCells_;
+        cells.build(fluid_.x, vector_.enabled() ? vector_.grid() : grid_);
+        const std::vector<int>& order = cells.order();
         fluid_.applyPermutation(order);
         permute(x0_, order);
         permute(v0_, order);
         permute(rho0_, order);
-        fluidCells_.afterApplyPermutation();
+        cells.afterApplyPermutation();
     }
 
     void download(ParticleSet& out) override
@@ -165,6 +186,50 @@ public:
     }
 
 private:
+    //- What the pair loops read of particle i (pressure term, sound speed, volume).
+    void setPoint(int i)
+    {
+        const real rho = fluid_.rho[i];
+        const real p = eos_.pressure(rho);
+        fluid_.p[i] = p;
+        const real m = fluid_.mass[i];
+        points_[i] = FluidPoint{fluid_.U[i], rho, p / (rho * rho), eos_.soundSpeed(rho), m, m / rho};
+    }
+
+    //- Vector: one parallel region (VectorPairDriver.H): the particles into the
+    //  loop's cell order, each thread's static share of pairs into its sums,
+    //  then per particle the threads' sums, the walls and the limits.
+    StepLimits evaluateVector()
+    {
+        const int n = int(fluid_.size());
+        vector_.cells().build(fluid_.x, vector_.grid());
+        const int* sorted = vector_.cells().sorted().data();
+        StepLimits limits;
+        #pragma omp parallel
+        {
+            const int nt = omp_get_num_threads(), t = omp_get_thread_num();
+            #pragma omp single
+            vector_.prepare(n, nt);   // (implicit barrier)
+            #pragma omp for schedule(static)
+            for (int m = 0; m < n; ++m)
+            {
+                const int i = sorted[m];
+                setPoint(i);
+                vector_.copyIn(m, fluid_.x[i], points_[i]);
+            }
+            // (implicit barrier: the copies are complete)
+            vector_.addPairs(t, nt);
+            #pragma omp barrier
+            StepLimits local;
+            #pragma omp for schedule(static) nowait
+            for (int m = 0; m < n; ++m) finishParticle(sorted[m], vector_.ratesAt(m), local);
+            #pragma omp critical
+            limits.combine(local);
+        }
+        vector_.addTotals(limits);
+        return limits;
+    }
+
     //- Gather: particle i's fluid neighbours over the full stencil, one
     //  iteration per particle, no shared writes.
     StepLimits evaluateGather()
@@ -316,6 +381,7 @@ private:
     ParticleSet fluid_;
     rvec g_;
     CellGrid grid_;
+    CellGrid wallGrid_;   //!< cells of the walls' reach (boundaryCells_)
     CellList fluidCells_, boundaryCells_;
     std::vector<dvec> boundaryX_;
     std::vector<int> boundaryPatch_;
@@ -327,5 +393,6 @@ private:
     std::vector<real> drho_;
     std::vector<FluidPoint> points_;
     std::vector<std::vector<FluidRates>> threadRates_;   //!< per-thread sums of the symmetric loop
+    VectorPairDriver<Pair> vector_;                      //!< the vector loop (after pair_: it keeps a reference)
 };
 } // namespace sphFoam

@@ -15,6 +15,7 @@
 #pragma once
 
 #include "primitives/Vec3.H"
+#include "sph/math/lanes.H"
 
 namespace sphFoam
 {
@@ -22,7 +23,8 @@ struct NoDensityDiffusion
 {
     static constexpr bool enabled = false;
     static constexpr const char* name = "none";
-    SPH_HD real rate(real, real, real, const rvec&, real) const { return 0; }
+    template<class T = real>
+    SPH_HD T rate(NoDeduce<T>, NoDeduce<T>, NoDeduce<T>, const Vec3<NoDeduce<T>>&, NoDeduce<T>) const { return T(0); }
     SPH_HD real rate(real, real, real, const rvec&, real, real) const { return 0; }
     template<class Scene> static NoDensityDiffusion fromScene(const Scene&) { return {}; }
 };
@@ -36,7 +38,9 @@ struct DensityDiffusionMolteniColagrossi2009
     DensityDiffusionMolteniColagrossi2009(double delta, double h, double cs)
         : coeff(real(2 * delta * h * cs)), eta2(real(0.01 * h * h)) {}
 
-    SPH_HD real rate(real rhoA, real rhoB, real VB, const rvec&, real G) const
+    //- T: the lane type (sph/math/lanes.H), real unless a vector loop names it.
+    template<class T = real>
+    SPH_HD T rate(NoDeduce<T> rhoA, NoDeduce<T> rhoB, NoDeduce<T> VB, const Vec3<NoDeduce<T>>&, NoDeduce<T> G) const
     {
         return coeff * (rhoA - rhoB) * G * VB;
     }
@@ -63,9 +67,11 @@ struct DensityDiffusionFourtakas2019
           gScaled(real(rho0 * g.x / (cs * cs)), real(rho0 * g.y / (cs * cs)), real(rho0 * g.z / (cs * cs)))
     {}
 
-    SPH_HD real rate(real rhoA, real rhoB, real VB, const rvec& r, real G) const
+    //- T: the lane type (sph/math/lanes.H), real unless a vector loop names it.
+    template<class T = real>
+    SPH_HD T rate(NoDeduce<T> rhoA, NoDeduce<T> rhoB, NoDeduce<T> VB, const Vec3<NoDeduce<T>>& r, NoDeduce<T> G) const
     {
-        const real dynamic = (rhoA - rhoB) - dot(gScaled, r);
+        const T dynamic = (rhoA - rhoB) - (gScaled.x * r.x + gScaled.y * r.y + gScaled.z * r.z);
         return coeff * dynamic * G * VB;
     }
     SPH_HD real rate(real rhoA, real rhoB, real mB, const rvec& r, real r2, real F) const

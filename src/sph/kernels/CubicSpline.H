@@ -34,12 +34,17 @@ struct CubicSplineKernel
         if (q < 2) { const real t = real(2) - q; return sigma * real(0.25) * t * t * t; }
         return 0;
     }
-    SPH_HD real gradFactor(real r2) const
+    //- T: the lane type (sph/math/lanes.H), real unless a vector loop names it.
+    //  Both pieces are computed and one selected (q = 0 lies in the inner one,
+    //  so the outer one's 1/q never reaches a result).
+    template<class T = real>
+    SPH_HD T gradFactor(NoDeduce<T> r2) const
     {
-        const real q = sqrtReal(r2) * invH;
-        if (q < 1) return gradScale * (real(-3) + real(2.25) * q);
-        if (q < 2) { const real t = real(2) - q; return q > 0 ? gradScale * real(-0.75) * t * t / q : 0; }
-        return 0;
+        const T q = sqrtReal<T>(r2) * invH;
+        const T t = real(2) - q;
+        const T inner = gradScale * (real(-3) + real(2.25) * q);
+        const T outer = gradScale * real(-0.75) * t * t / Lanes<T>::select(q > 0, q, T(1));
+        return Lanes<T>::select(q < 1, inner, Lanes<T>::select(q < 2, outer, T(0)));
     }
 };
 } // namespace sphFoam

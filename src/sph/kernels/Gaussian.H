@@ -30,6 +30,8 @@ struct GaussianKernel
     SPH_HD real support2() const { return support2_; }
     SPH_HD real W(real r2) const { return sigma * expNegative(-r2 * invH2); }
     //- dW/dr / r = -2/h^2 W
-    SPH_HD real gradFactor(real r2) const { return gradScale * expNegative(-r2 * invH2); }
+    //- T: the lane type (sph/math/lanes.H), real unless a vector loop names it.
+    template<class T = real>
+    SPH_HD T gradFactor(NoDeduce<T> r2) const { return gradScale * expNegative<T>(-r2 * invH2); }
 };
 } // namespace sphFoam

@@ -37,11 +37,12 @@ struct WendlandC2Kernel
         const real t2 = t * t;
         return sigma * t2 * t2 * (real(2) * q + real(1));
     }
-    SPH_HD real gradFactor(real r2) const
+    //- T: the lane type (sph/math/lanes.H), real unless a vector loop names it.
+    template<class T = real>
+    SPH_HD T gradFactor(NoDeduce<T> r2) const
     {
-        const real t = real(1) - real(0.5) * sqrtReal(r2) * invH;
-        if (t <= 0) return 0;
-        return gradScale * t * t * t;
+        const T t = real(1) - real(0.5) * sqrtReal<T>(r2) * invH;
+        return Lanes<T>::select(t > 0, gradScale * t * t * t, T(0));
     }
 };
 } // namespace sphFoam

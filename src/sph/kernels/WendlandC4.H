@@ -38,13 +38,14 @@ struct WendlandC4Kernel
         const real t2 = t * t;
         return sigma * t2 * t2 * t2 * (real(1) + q * (real(3) + real(35.0 / 12.0) * q));
     }
-    SPH_HD real gradFactor(real r2) const
+    //- T: the lane type (sph/math/lanes.H), real unless a vector loop names it.
+    template<class T = real>
+    SPH_HD T gradFactor(NoDeduce<T> r2) const
     {
-        const real q = sqrtReal(r2) * invH;
-        const real t = real(1) - real(0.5) * q;
-        if (t <= 0) return 0;
-        const real t2 = t * t;
-        return gradScale * t2 * t2 * t * (real(1) + real(2.5) * q);
+        const T q = sqrtReal<T>(r2) * invH;
+        const T t = real(1) - real(0.5) * q;
+        const T t2 = t * t;
+        return Lanes<T>::select(t > 0, gradScale * t2 * t2 * t * (real(1) + real(2.5) * q), T(0));
     }
 };
 } // namespace sphFoam

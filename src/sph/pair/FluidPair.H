@@ -22,17 +22,20 @@
 namespace sphFoam
 {
 //- What a pair A, B shares (r = x_A - x_B); each side's rates follow from it
-//  with the other particle's mass and volume (FluidPair::addTo).
-struct PairTerms
+//  with the other particle's mass and volume (FluidPair::addTo). T: the lane
+//  type (sph/math/lanes.H): one pair (real) or one pair per lane.
+template<class T>
+struct PairTermsOf
 {
-    real F;       //!< grad_A W_AB = F r_AB (grad_B W_BA = -F r_AB)
-    real vr;      //!< v_AB . r_AB = v_BA . r_BA
-    real C;       //!< (P_A + P_B + Pi_AB) F
-    real D;       //!< density diffusion: D V_B for A, -D V_A for B
-    real muAbs;   //!< |mu_AB|
-    real L;       //!< a physical viscosity's L_AB F (Viscosity::alongVelocity only)
-    rvec vAB;     //!< v_A - v_B (Viscosity::alongVelocity only)
+    T F;          //!< grad_A W_AB = F r_AB (grad_B W_BA = -F r_AB)
+    T vr;         //!< v_AB . r_AB = v_BA . r_BA
+    T C;          //!< (P_A + P_B + Pi_AB) F
+    T D;          //!< density diffusion: D V_B for A, -D V_A for B
+    T muAbs;      //!< |mu_AB|
+    T L;          //!< a physical viscosity's L_AB F (Viscosity::alongVelocity only)
+    Vec3<T> vAB;  //!< v_A - v_B (Viscosity::alongVelocity only)
 };
+using PairTerms = PairTermsOf<real>;
 
 template<class Kernel, class Viscosity, class Diffusion>
 struct FluidPair
@@ -42,13 +45,15 @@ struct FluidPair
     Diffusion diffusion;
 
     //- The shared pieces of the pair; r = x_A - x_B, r2 = |r|^2 < support2.
-    SPH_HD PairTerms terms(const FluidPoint& A, const FluidPoint& B, const rvec& r, real r2) const
+    template<class T>
+    SPH_HD PairTermsOf<T> terms(const FluidPointOf<T>& A, const FluidPointOf<T>& B, const Vec3<T>& r,
+                                NoDeduce<T> r2) const
     {
-        PairTerms t;
-        t.F = kernel.gradFactor(r2);
-        const rvec vAB = A.v - B.v;
+        PairTermsOf<T> t;
+        t.F = kernel.template gradFactor<T>(r2);
+        const Vec3<T> vAB = A.v - B.v;
         t.vr = dot(vAB, r);
-        const ViscousPair vp = viscosity.pair(A, B, t.vr, r2);
+        const ViscousPairOf<T> vp = viscosity.pair(A, B, t.vr, r2);
         t.C = (A.P + B.P + vp.Pi) * t.F;
         if constexpr (Viscosity::alongVelocity)
         {
@@ -58,8 +63,11 @@ struct FluidPair
         // Every diffusion term is D_AB V_B, linear in V_B, with D_BA = -D_AB
         // (rho_B - rho_A and, Fourtakas, g . r_BA change sign with the swap):
         // the rate at unit volume is the part both sides share.
-        t.D = Diffusion::enabled ? diffusion.rate(A.rho, B.rho, real(1), r, t.F * r2 * vp.invR2eta) : real(0);
-        t.muAbs = vp.mu < 0 ? -vp.mu : vp.mu;
+        if constexpr (Diffusion::enabled)
+            t.D = diffusion.template rate<T>(A.rho, B.rho, T(1), r, t.F * r2 * vp.invR2eta);
+        else
+            t.D = T(0);
+        t.muAbs = Lanes<T>::abs(vp.mu);
         return t;
     }
 
@@ -68,14 +76,16 @@ struct FluidPair
     //    acc  += -m_other C r_side = -side m_other C r
     //    drho += m_other vr F + side D V_other
     //    acc  += side m_other L v_AB        (a physical viscosity: v_BA = -v_AB)
-    SPH_HD static void addTo(const PairTerms& t, real side, const FluidPoint& other, const rvec& r, FluidRates& out)
+    //  (The caller counts the pair: a vector loop counts its lanes.)
+    template<class T>
+    SPH_HD static void addTo(const PairTermsOf<T>& t, real side, const FluidPointOf<T>& other, const Vec3<T>& r,
+                             FluidRatesOf<T>& out)
     {
         out.acc += (-side * other.m * t.C) * r;
         if constexpr (Viscosity::alongVelocity) out.acc += (side * other.m * t.L) * t.vAB;
         out.drho += other.m * t.vr * t.F;
         if constexpr (Diffusion::enabled) out.drho += side * t.D * other.V;
-        out.muMax = t.muAbs > out.muMax ? t.muAbs : out.muMax;
-        ++out.pairs;
+        out.muMax = Lanes<T>::max(t.muAbs, out.muMax);
     }
 
     //- Gather: add the pair's contribution to A's rates. r = x_A - x_B,
@@ -83,6 +93,7 @@ struct FluidPair
     SPH_HD void operator()(const FluidPoint& A, const FluidPoint& B, const rvec& r, real r2, FluidRates& out) const
     {
         addTo(terms(A, B, r, r2), real(1), B, r, out);
+        ++out.pairs;
     }
 
     //- Symmetric (Newton's third law): the pair once, into both A's and B's rates.
@@ -92,6 +103,8 @@ struct FluidPair
         const PairTerms t = terms(A, B, r, r2);
         addTo(t, real(1), B, r, outA);
         addTo(t, real(-1), A, r, outB);
+        ++outA.pairs;
+        ++outB.pairs;
     }
 };
 } // namespace sphFoam

@@ -29,15 +29,18 @@ struct LaminarViscosityMorris1997
     //  1/((r^2 + eta^2) rhoA rhoB) gives 1/(r^2 + eta^2) and the term's own
     //  denominator. L = nu (rhoA + rhoB) r^2 / (rhoA rhoB (r^2 + eta^2)), times F
     //  in FluidPair. mu (h v.r/(r^2 + eta^2)) feeds the Courant limit as before.
-    SPH_HD ViscousPair pair(const FluidPoint& A, const FluidPoint& B, real vr, real r2) const
+    //- T: the lane type (sph/math/lanes.H), deduced from the particles.
+    template<class T>
+    SPH_HD ViscousPairOf<T> pair(const FluidPointOf<T>& A, const FluidPointOf<T>& B, NoDeduce<T> vr,
+                                 NoDeduce<T> r2) const
     {
-        const real r2eta = r2 + eta2;
-        const real rhoProd = A.rho * B.rho;
-        const real inv = reciprocal(r2eta * rhoProd);
-        ViscousPair p;
+        const T r2eta = r2 + eta2;
+        const T rhoProd = A.rho * B.rho;
+        const T inv = reciprocal<T>(r2eta * rhoProd);
+        ViscousPairOf<T> p;
         p.invR2eta = inv * rhoProd;
         p.mu = h * vr * p.invR2eta;
-        p.Pi = 0;
+        p.Pi = T(0);
         p.L = nu * (A.rho + B.rho) * r2 * inv;
         return p;
     }

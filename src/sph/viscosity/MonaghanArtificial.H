@@ -32,34 +32,33 @@ struct MonaghanArtificialViscosity
 
     //- mu_AB from v.r and 1/(r^2 + eta^2) (also the time-step limit's term).
     SPH_HD real mu(real vr, real r2) const { return h * vr / (r2 + eta2); }
-    SPH_HD real muFromInverse(real vr, real invR2eta) const { return h * vr * invR2eta; }
+    template<class T = real>
+    SPH_HD T muFromInverse(NoDeduce<T> vr, NoDeduce<T> invR2eta) const { return h * vr * invR2eta; }
 
-    //- Pi_AB from mu_AB (<0: approaching), cA + cB and 1/(rhoA + rhoB):
-    //  (-alpha cbar mu + beta mu^2)/rhobar = (-alpha (cA+cB) mu + 2 beta mu^2)/(rhoA+rhoB).
-    //  The pair loop calls this form: its divisions are shared with other terms.
-    SPH_HD real PiFromMu(real muAB, real cSum, real invRhoSum) const
+    template<class T = real>
+    SPH_HD T PiFromMu(NoDeduce<T> muAB, NoDeduce<T> cSum, NoDeduce<T> invRhoSum) const
     {
-        return muAB < 0 ? (-alpha * cSum * muAB + real(2) * beta * muAB * muAB) * invRhoSum : real(0);
+        return Lanes<T>::select(muAB < 0, (-alpha * cSum * muAB + real(2) * beta * muAB * muAB) * invRhoSum, T(0));
     }
 
-    //- Pi_AB in the equation's own variables (Eqs. 3-4).
     SPH_HD real Pi(real vr, real r2, real cA, real cB, real rhoA, real rhoB) const
     {
         return PiFromMu(mu(vr, r2), cA + cB, real(1) / (rhoA + rhoB));
     }
 
-    //- The pair's part: one division, 1/((r^2 + eta^2)(rhoA + rhoB)), gives
-    //  both 1/(r^2 + eta^2) and 1/(rhoA + rhoB).
-    SPH_HD ViscousPair pair(const FluidPoint& A, const FluidPoint& B, real vr, real r2) const
+    //- T: the lane type (sph/math/lanes.H), deduced from the particles.
+    template<class T>
+    SPH_HD ViscousPairOf<T> pair(const FluidPointOf<T>& A, const FluidPointOf<T>& B, NoDeduce<T> vr,
+                                 NoDeduce<T> r2) const
     {
-        const real r2eta = r2 + eta2;
-        const real rhoSum = A.rho + B.rho;
-        const real inv = reciprocal(r2eta * rhoSum);
-        ViscousPair p;
+        const T r2eta = r2 + eta2;
+        const T rhoSum = A.rho + B.rho;
+        const T inv = reciprocal<T>(r2eta * rhoSum);
+        ViscousPairOf<T> p;
         p.invR2eta = inv * rhoSum;
-        p.mu = muFromInverse(vr, p.invR2eta);
-        p.Pi = PiFromMu(p.mu, A.c + B.c, inv * r2eta);
-        p.L = 0;
+        p.mu = muFromInverse<T>(vr, p.invR2eta);
+        p.Pi = PiFromMu<T>(p.mu, A.c + B.c, inv * r2eta);
+        p.L = T(0);
         return p;
     }
 

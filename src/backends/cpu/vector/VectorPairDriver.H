@@ -1,0 +1,142 @@
+// The CPU back end's side of the vector pair loop (VectorPairs.H): the cell
+// list over cells of R/reach that the loop walks, the structure-of-arrays
+// copy of the particles in its cell order, and each thread's sums; the steps
+// are called by every thread of the back end's one parallel region:
+//   prepare    (one thread) sizes the arrays
+//   copyIn     (omp for) the particles into cell order
+//   addPairs   (each thread its static share of sorted positions)
+//   ratesAt    (omp for, after a barrier) the threads' sums of a position
+// Cells of R/2 where every periodic axis keeps 5 cells (two images of one
+// neighbour never meet in a trimmed visit), else cells of R, as the CUDA back
+// end chooses.
+#pragma once
+
+#include "VectorPairs.H"
+
+#include "CellList.H"
+#include "RowCursor.H"
+#include "case/SceneParameters.H"
+#include "sph/pair/FluidPoint.H"
+#include "sph/timeStep/TimeStepLimits.H"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace sphFoam
+{
+template<class Pair>
+class VectorPairDriver
+{
+public:
+    VectorPairDriver(const SceneParameters& scene, const Pair& pair) : pair_(pair)
+    {
+        isa_ = chosenVectorIsa();
+        loop_ = vectorPairsFor<Pair>(isa_);
+        if (!loop_) isa_ = VectorIsa::none;
+        const double R = scene.interactionRadius();
+        for (int ax = 0; ax < 3; ++ax)
+            if (scene.periodic[ax] && std::floor((scene.upper[ax] - scene.lower[ax]) / (R / reach_) * (1 - 1e-12)) < 2 * reach_ + 1)
+                reach_ = 1;
+        grid_ = CellGrid(scene.lower, scene.upper, R / reach_, scene.dimension, scene.periodic);
+        radius_ = std::sqrt(double(pair.kernel.support2())) * (1 + RowCursor::radiusMargin);
+    }
+
+    bool enabled() const { return loop_ != nullptr; }
+    VectorIsa isa() const { return isa_; }
+    const CellGrid& grid() const { return grid_; }
+    CellList& cells() { return cells_; }
+
+    //- Size the copies and the sums for n particles and nThreads threads (one
+    //  thread, inside the parallel region, before copyIn). Only the padding
+    //  needs values: copyIn writes the rest.
+    void prepare(int n, int nThreads)
+    {
+        n_ = n;
+        stride_ = std::size_t(n) + vectorPadding;
+        for (std::vector<double>* a : {&x_, &y_, &z_})
+        {
+            a->resize(stride_);
+            std::fill(a->begin() + n, a->end(), 0.0);
+        }
+        inputs_.resize(8 * stride_);
+        for (int a = 0; a < 8; ++a)
+            std::fill(inputs_.begin() + std::ptrdiff_t(a * stride_ + std::size_t(n)),
+                      inputs_.begin() + std::ptrdiff_t((a + 1) * stride_), 0.0f);
+        sums_.resize(std::size_t(nThreads));
+        totals_.assign(std::size_t(nThreads), Totals{});
+    }
+
+    //- Sorted position m's particle (index sorted()[m]) into the copies.
+    void copyIn(int m, const dvec& x, const FluidPoint& p)
+    {
+        x_[m] = x.x; y_[m] = x.y; z_[m] = x.z;
+        float* in = inputs_.data() + m;
+        const float values[8] = {float(p.v.x), float(p.v.y), float(p.v.z), float(p.rho), float(p.P), float(p.c), float(p.m), float(p.V)};
+        for (int a = 0; a < 8; ++a) in[std::size_t(a) * stride_] = values[a];
+    }
+
+    //- Thread t of nThreads: its share of sorted positions (static, contiguous)
+    //  against their half of the trimmed rows, into its own sums.
+    void addPairs(int t, int nThreads)
+    {
+        const std::size_t s = stride_;
+        std::vector<float>& mine = sums_[std::size_t(t)];
+        mine.assign(4 * s, 0.0f);
+        const float* in = inputs_.data();
+        const VectorPairArgs<Pair> a{&pair_, &grid_, cells_.cellStart().data(),
+                                     VectorPairInputs{x_.data(), y_.data(), z_.data(), in, in + s, in + 2 * s, in + 3 * s,
+                                                      in + 4 * s, in + 5 * s, in + 6 * s, in + 7 * s},
+                                     radius_, reach_};
+        VectorPairSums sums{mine.data(), mine.data() + s, mine.data() + 2 * s, mine.data() + 3 * s, 0.0f, 0};
+        const long long begin = (long long)n_ * t / nThreads, end = (long long)n_ * (t + 1) / nThreads;
+        loop_(a, int(begin), int(end), sums);
+        totals_[std::size_t(t)] = Totals{sums.muMax, sums.pairs};
+    }
+
+    //- The rates at sorted position m: every thread's sums added (muMax and
+    //  pairs are left to addTotals).
+    FluidRates ratesAt(int m) const
+    {
+        const std::size_t s = stride_, k = std::size_t(m);
+        FluidRates r;
+        for (const std::vector<float>& t : sums_)
+        {
+            r.acc += rvec(real(t[k]), real(t[s + k]), real(t[2 * s + k]));
+            r.drho += real(t[3 * s + k]);
+        }
+        return r;
+    }
+
+    //- The viscous limit's max |mu| and the pair count of all threads.
+    void addTotals(StepLimits& limits) const
+    {
+        for (const Totals& t : totals_)
+        {
+            limits.maxMu = std::max(limits.maxMu, double(t.muMax));
+            limits.pairs += std::uint64_t(t.pairs);
+        }
+    }
+
+private:
+    const Pair& pair_;
+    VectorIsa isa_ = VectorIsa::none;
+    VectorPairsFunction<Pair> loop_ = nullptr;
+    int reach_ = 2;
+    CellGrid grid_;
+    double radius_ = 0;
+    CellList cells_;
+    int n_ = 0;
+    std::vector<double> x_, y_, z_;          //!< positions in cell order, padded
+    std::vector<float> inputs_;              //!< v, rho, P, c, m, V: 8 arrays of n + padding
+    std::size_t stride_ = 0;                 //!< n + padding: one array of the copies or the sums
+    std::vector<std::vector<float>> sums_;   //!< per thread: acc, drho: 4 arrays of n + padding
+    struct Totals
+    {
+        float muMax = 0;
+        long long pairs = 0;
+    };
+    std::vector<Totals> totals_;             //!< per thread
+};
+} // namespace sphFoam
