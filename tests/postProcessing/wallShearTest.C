@@ -142,7 +142,9 @@ TEST(WallShear, frictionForcePerPatchIsTheFormulaWithinTheLennardJonesRange)
     for (const ShearBin& bin : r.patches[0].bins) EXPECT_NEAR(bin.z, 0.5 * dx, 1e-12);
     EXPECT_NEAR(r.patches[0].bins[0].y, 0.5 * dx, 1e-12);
     EXPECT_NEAR(r.patches[0].bins[9].y, B - 0.5 * dx, 1e-12);
+    EXPECT_NEAR(r.patches[0].perimeter, B, 1e-12);   // the bed's ten columns of dx
     ASSERT_EQ(r.patches[1].bins.size(), 12u);
+    EXPECT_NEAR(r.patches[1].perimeter, 2 * 6 * dx, 1e-12);   // both walls up to the sixth layer
     for (const ShearBin& bin : r.patches[1].bins)
     {
         EXPECT_NEAR(bin.side == 0 ? bin.y : B - bin.y, 0.5 * dx, 1e-12);

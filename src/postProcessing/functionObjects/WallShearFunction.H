@@ -2,7 +2,7 @@
 // perimeter (WallShear.H: the solver's own Boundary Friction Force, Eq. 9,
 // evaluated on the host on the fluid of the reach against the case's walls).
 // Writes postProcessing/<name>/<time>/summary.dat (per friction patch P:
-// drag_P, share_P, Fy_P, Fz_P, Crough_P; the total drag, the weight along the
+// drag_P, share_P, perimeter_P, tau_P, Fy_P, Fz_P, Crough_P; the total drag, the weight along the
 // flow, their ratio balance, bedShare) and perimeter.dat (patch s y z tau
 // particles: the shear stress along each patch), and a log line per sample;
 // with `average` the sampled times are evaluated together in end() (masses

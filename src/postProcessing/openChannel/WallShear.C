@@ -142,6 +142,7 @@ void WallShear::bin(PatchShear& ps, int side, const std::vector<Touch>& t, doubl
         b.z /= b.particles;
         b.tau /= length * ds;
         b.particles /= snapshots;
+        ps.perimeter += ds;
         ps.bins.push_back(b);
     }
 }
