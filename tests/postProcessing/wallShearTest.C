@@ -136,10 +136,14 @@ TEST(WallShear, frictionForcePerPatchIsTheFormulaWithinTheLennardJonesRange)
     const WallShearResult r = WallShear(s, walls()).evaluate(fluid(0), L);
     EXPECT_NEAR(r.patches[0].particles, 120, 1e-12);
     EXPECT_NEAR(r.patches[1].particles, 144, 1e-12);
-    // The bed's bins lie along y, one a column (five each side of the axis); a
-    // wall's up z, one a layer, at its first column.
+    // The bed's bins lie along y, one a column, across the axis; a wall's up z,
+    // one a layer, at its first column, each wall on its side.
     ASSERT_EQ(r.patches[0].bins.size(), 10u);
-    for (const ShearBin& bin : r.patches[0].bins) EXPECT_NEAR(bin.z, 0.5 * dx, 1e-12);
+    for (const ShearBin& bin : r.patches[0].bins)
+    {
+        EXPECT_NEAR(bin.z, 0.5 * dx, 1e-12);
+        EXPECT_EQ(bin.side, 0);
+    }
     EXPECT_NEAR(r.patches[0].bins[0].y, 0.5 * dx, 1e-12);
     EXPECT_NEAR(r.patches[0].bins[9].y, B - 0.5 * dx, 1e-12);
     EXPECT_NEAR(r.patches[0].perimeter, B, 1e-12);   // the bed's ten columns of dx

@@ -88,7 +88,7 @@ void WallShearFunction::write(const std::string& timeName, const WallShearResult
     s.put("bedShare", r.bedShare, "share of the patch named bed (else the first friction patch)");
     io::Table perimeter;
     perimeter.comments = {"wallShear along the wetted perimeter: bins of dx along each patch's direction in y-z,",
-                          "each side of the section's axis apart (side 0: y below it, 1: above)",
+                          "a patch off the section's axis each side apart (side 0: y below it, 1: above)",
                           "tau = -sum m a_f,x / (L dx) (N/m^2; 2-D: one bin a patch, N/m); patches:"};
     perimeter.columns = {"patch", "side", "s", "y", "z", "tau", "particles"};
     for (const PatchShear& p : r.patches)

@@ -76,6 +76,7 @@ std::vector<WallShear::Touch> WallShear::touches(const ParticleSet& f, WallShear
             axis += double(f.mass[i]) / double(f.rho[i]) * f.x[i].y;
         }
     axis = volume > 0 ? axis / volume : 0;
+    r.axis = axis;
     for (std::size_t i = 0; i < f.size(); ++i)
     {
         if (f.patch[i] != ParticleSet::fluidPatch) continue;
@@ -115,7 +116,7 @@ void WallShear::bin(PatchShear& ps, int side, const std::vector<Touch>& t, doubl
     const double dx = scene_.dx;
     std::vector<double> y, z, fx;
     for (const Touch& q : t)
-        if (q.patch == ps.patch && q.side == side) { y.push_back(q.y); z.push_back(q.z); fx.push_back(q.fx); }
+        if (q.patch == ps.patch && (side < 0 || q.side == side)) { y.push_back(q.y); z.push_back(q.z); fx.push_back(q.fx); }
     if (y.empty()) return;
     const bool section = scene_.dimension == 3;
     const dvec direction = section ? principalAxis(y, z) : dvec(0, 0, 0);
@@ -136,7 +137,7 @@ void WallShear::bin(PatchShear& ps, int side, const std::vector<Touch>& t, doubl
     const double ds = section ? dx : 1.0;
     for (auto& [k, b] : bins)
     {
-        b.side = side;
+        b.side = std::max(side, 0);
         b.s = section ? s0 + (double(k) + 0.5) * dx : 0;
         b.y /= b.particles;
         b.z /= b.particles;
@@ -151,8 +152,17 @@ void WallShear::distribute(WallShearResult& r, const std::vector<Touch>& t, doub
 {
     for (PatchShear& ps : r.patches)
     {
-        for (const Touch& q : t) ps.particles += q.patch == ps.patch ? 1.0 / snapshots : 0.0;
-        for (int side = 0; side < (scene_.dimension == 3 ? 2 : 1); ++side) bin(ps, side, t, length, snapshots);
+        // A patch that reaches the axis (a bed) is binned whole; one that
+        // does not (the side walls, maybe both in one patch) side by side.
+        bool spansAxis = scene_.dimension != 3;
+        for (const Touch& q : t)
+            if (q.patch == ps.patch)
+            {
+                ps.particles += 1.0 / snapshots;
+                spansAxis = spansAxis || std::abs(q.y - r.axis) < scene_.dx;
+            }
+        if (spansAxis) bin(ps, -1, t, length, snapshots);
+        else for (int side = 0; side < 2; ++side) bin(ps, side, t, length, snapshots);
     }
 }
 

@@ -10,9 +10,10 @@
 //   F_p    = sum_i m_i a_f,p(v_i) / L          the friction force on the fluid per unit length (N/m)
 //   drag_p = -F_p . x                          the shear force the patch carries per unit length
 //   a_f,p(v) = -(C_rough,p/dx)|v| v            (acceleration(v, bit p): a corner particle feels each patch once)
-// and its distribution along the patch: the touching particles on each side
-// of the section's axis (the fluid's volume-weighted mean y: one patch may be
-// both side walls) binned by dx along that side's direction in the y-z plane
+// and its distribution along the patch: the touching particles (of a patch
+// that does not reach the section's axis, the fluid's volume-weighted mean y,
+// those on each side of it apart: one patch may be both side walls) binned by
+// dx along their direction in the y-z plane
 // (the principal axis of their (y, z); bins centred on the particles' lines,
 // their phase the circular mean of s/dx), tau(s) = -sum m a_f,x / (L dx) in each
 // bin (N/m^2), so that the bins add up to drag_p. In 2-D a patch is one bin
@@ -31,7 +32,7 @@ namespace sphFoam
 {
 struct ShearBin
 {
-    int side = 0;          //!< 0: y below the section's axis, 1: above (2-D: 0)
+    int side = 0;          //!< a patch off the axis: 0 y below it, 1 above; else 0
     double s = 0;          //!< bin centre along that side's direction (m; 2-D: 0)
     double y = 0, z = 0;   //!< mean position of the bin's touching particles (m)
     double tau = 0;        //!< -sum m a_f,x / (L ds): the wall shear stress (N/m^2; 2-D: per unit width, N/m)
@@ -62,6 +63,7 @@ struct WallShearResult
     //- The share of the patch named `bed` (else the first friction patch).
     double bedShare = 0;
     int bedPatch = -1;                 //!< that patch (-1: none)
+    double axis = 0;                   //!< the section's axis: the fluid's volume-weighted mean y (m)
 };
 
 class WallShear
@@ -83,7 +85,7 @@ private:
     };
     std::vector<Touch> touches(const ParticleSet& fluid, WallShearResult& r, double length) const;
     void distribute(WallShearResult& r, const std::vector<Touch>& t, double length, int snapshots) const;
-    //- One side of a patch: its bins.
+    //- One side of a patch (-1: the whole patch): its bins.
     void bin(PatchShear& ps, int side, const std::vector<Touch>& t, double length, int snapshots) const;
 
     SceneParameters scene_;
