@@ -95,7 +95,7 @@ void WallShearFunction::write(const std::string& timeName, const WallShearResult
     {
         s.put("drag_" + p.name, p.drag, "patch " + p.name + ": -F_x, F = sum m a_f / L on the fluid (N/m)");
         s.put("share_" + p.name, p.share, "its share of the drag");
-        s.put("perimeter_" + p.name, p.perimeter, "its wetted length: dx a bin of perimeter.dat (m; 2-D: 1)");
+        s.put("perimeter_" + p.name, p.perimeter, "its wetted length: the span of its bins in perimeter.dat (m; 2-D: 1)");
         s.put("tau_" + p.name, p.perimeter > 0 ? p.drag / p.perimeter : 0, "its mean shear stress drag / perimeter (N/m^2)");
         s.put("Fy_" + p.name, p.force.y, "F_y (N/m)");
         s.put("Fz_" + p.name, p.force.z, "F_z (N/m)");

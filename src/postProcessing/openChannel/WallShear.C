@@ -143,9 +143,11 @@ void WallShear::bin(PatchShear& ps, int side, const std::vector<Touch>& t, doubl
         b.z /= b.particles;
         b.tau /= length * ds;
         b.particles /= snapshots;
-        ps.perimeter += ds;
         ps.bins.push_back(b);
     }
+    // The wetted length: the span of the bins (a bin without a touching
+    // particle in this state is still wall).
+    ps.perimeter += section ? double(bins.rbegin()->first - bins.begin()->first + 1) * dx : 1.0;
 }
 
 void WallShear::distribute(WallShearResult& r, const std::vector<Touch>& t, double length, int snapshots) const

@@ -48,7 +48,7 @@ struct PatchShear
     double drag = 0;       //!< -force.x (N/m)
     double share = 0;      //!< drag / the friction patches' total drag
     double particles = 0;  //!< fluid particles touching it (per snapshot)
-    double perimeter = 0;  //!< its wetted length: dx a bin (2-D: 1, a unit width)
+    double perimeter = 0;  //!< its wetted length: the span of its bins (2-D: 1, a unit width)
     std::vector<ShearBin> bins;
 };
 
