@@ -80,6 +80,9 @@ public:
     //  it does for an adjustable time step. Otherwise a fixed-dt run reads
     //  them only every few steps (Integrator::advance's readLimits).
     virtual bool needsStepLimits() const { return false; }
+    //- True when the results do not depend on the OpenMP thread count: the
+    //  time loop may then choose the count by measuring (ThreadTuner.H).
+    virtual bool threadCountFree() const { return false; }
     //- Called by the time loop before each step: a parallel run migrates
     //  particles between ranks and rebuilds its ghosts here. Nothing by default.
     virtual void beginStep() {}

@@ -31,6 +31,7 @@ public:
     void beginStep() override { local_->beginStep(); }
     void written() override { local_->written(); }
     std::size_t countOutside() const override { return local_->countOutside(); }
+    bool threadCountFree() const override { return local_->threadCountFree(); }
     //- Both decorators use the step's limits (see Backend).
     bool needsStepLimits() const override { return true; }
 

@@ -72,6 +72,8 @@ TimeLoop::TimeLoop(const ArgList& args, const BackendFactory& factory, const Run
     const bool previousState = integrator_->usesPreviousState() && readPreviousState(fluid.id);
     integrator_->start(time_.timeIndex(), previousState);
     printScene(scene_, *backend_, *integrator_, fluid.size(), boundary_.size());
+    tuner_ = ThreadTuner::fromControlDict(time_.controlDict(), backend_->threadCountFree());
+    std::cout << "    " << tuner_.describe() << "\n" << std::endl;
     if (integrator_->usesPreviousState())
         std::cout << (previousState ? "Verlet: the previous step's velocity and density read from " + startName_
                                             + " (Uprev, rhoPrev): the run goes on as the one that wrote them\n"
@@ -254,8 +256,12 @@ RunSummary TimeLoop::run()
     std::signal(SIGTERM, onStopSignal);
     while (time_.running())
     {
+        tuner_.beforeStep();
+        const double before = elapsedClockTime();
         step();
         const double now = elapsedClockTime();
+        const std::string threads = tuner_.afterStep(now - before);
+        if (!threads.empty()) std::cout << "    " << threads << std::endl;
         if (now - lastLog_ >= logInterval || !time_.running()) logProgress(now);
 
         const bool stop = runFunctionObjects();

@@ -12,6 +12,7 @@
 #include "BackendFactory.H"
 #include "RunTimeGuards.H"
 #include "StateWriter.H"
+#include "ThreadTuner.H"
 
 #include "case/SceneParameters.H"
 #include "FunctionObject.H"
@@ -106,6 +107,7 @@ private:
     ParticleSet boundary_;
     std::unique_ptr<Integrator> integrator_;
     std::unique_ptr<Backend> backend_;
+    ThreadTuner tuner_{1, false};   //!< the OpenMP thread count (after backend_: it asks it)
     std::vector<std::unique_ptr<FunctionObject>> functions_;
     const RunTimeGuards guards_;
 

@@ -261,3 +261,49 @@ TEST(SymmetricPairLoop, vectorLoopIsThisProcessorsBest)
     EXPECT_EQ(vectorIsaName(b.vectorIsa()), vectorIsaName(expected));
 #endif
 }
+
+TEST(SymmetricPairLoop, vectorRatesDoNotDependOnTheThreadCount)
+{
+    // The vector loop's sums are per block, added in block order: 1, 2 and 3
+    // threads give the same bits (what lets ThreadTuner change the count in
+    // a run, restarts staying bit-identical). The scalar loop's do not.
+    for (int dim : {2, 3})
+    {
+        const SceneParameters s = scene(dim, dim == 3, "fourtakas");
+        std::vector<std::vector<rvec>> acc;
+        std::vector<std::vector<real>> drho;
+        const auto run = [&](auto& b)
+        {
+            if (b.vectorIsa() == VectorIsa::none) GTEST_SKIP() << "no vector loop on this processor";
+            ASSERT_TRUE(b.threadCountFree());
+            for (int threads : {1, 2, 3})
+            {
+                omp_set_num_threads(threads);
+                b.evaluate();
+                acc.push_back(b.acceleration());
+                drho.push_back(b.densityRate());
+            }
+        };
+        if (dim == 2)
+        {
+            CpuBackend<2, GaussianKernel<2>, MonaghanArtificialViscosity, DensityDiffusionFourtakas2019, NoFriction> b(
+                s, disturbedLattice(s, 5u), wall(s));
+            run(b);
+        }
+        else
+        {
+            CpuBackend<3, WendlandC2Kernel<3>, MonaghanArtificialViscosity, DensityDiffusionFourtakas2019, NoFriction> b(
+                s, disturbedLattice(s, 5u), wall(s));
+            run(b);
+        }
+        for (std::size_t t = 1; t < acc.size(); ++t)
+            for (std::size_t i = 0; i < acc[0].size(); ++i)
+            {
+                ASSERT_EQ(acc[t][i].x, acc[0][i].x) << dim << "-D, particle " << i << ", run " << t;
+                ASSERT_EQ(acc[t][i].y, acc[0][i].y) << dim << "-D, particle " << i << ", run " << t;
+                ASSERT_EQ(acc[t][i].z, acc[0][i].z) << dim << "-D, particle " << i << ", run " << t;
+                ASSERT_EQ(drho[t][i], drho[0][i]) << dim << "-D, particle " << i << ", run " << t;
+            }
+    }
+    omp_set_num_threads(omp_get_num_procs());
+}

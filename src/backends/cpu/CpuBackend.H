@@ -79,6 +79,10 @@ public:
     //- The instruction set of the run's pair loop (off: the scalar loop).
     VectorIsa vectorIsa() const { return vector_.isa(); }
 
+    //- The vector loop's sums are per block, not per thread (VectorPairDriver.H);
+    //  the scalar loop's are per thread, added in thread order.
+    bool threadCountFree() const override { return vector_.enabled(); }
+
     //- The fluid-fluid loop of a force evaluation:
     //  vector     each unordered pair once over half the trimmed rows, W pairs
     //             at a time (vector/VectorPairLoop.H). The run's loop where
@@ -197,8 +201,9 @@ private:
     }
 
     //- Vector: one parallel region (VectorPairDriver.H): the particles into the
-    //  loop's cell order, each thread's static share of pairs into its sums,
-    //  then per particle the threads' sums, the walls and the limits.
+    //  loop's cell order, the blocks' pairs into their sums (taken as threads
+    //  come free), then per particle the blocks' sums, the walls and the limits.
+    //  The rates do not depend on the thread count (threadCountFree).
     StepLimits evaluateVector()
     {
         const int n = int(fluid_.size());
@@ -207,9 +212,8 @@ private:
         StepLimits limits;
         #pragma omp parallel
         {
-            const int nt = omp_get_num_threads(), t = omp_get_thread_num();
             #pragma omp single
-            vector_.prepare(n, nt);   // (implicit barrier)
+            vector_.prepare(n);   // (implicit barrier)
             #pragma omp for schedule(static)
             for (int m = 0; m < n; ++m)
             {
@@ -218,8 +222,9 @@ private:
                 vector_.copyIn(m, fluid_.x[i], points_[i]);
             }
             // (implicit barrier: the copies are complete)
-            vector_.addPairs(t, nt);
-            #pragma omp barrier
+            #pragma omp for schedule(dynamic, 1)
+            for (int b = 0; b < vector_.blocks(); ++b) vector_.addPairs(b);
+            // (implicit barrier: every block's sums are complete)
             StepLimits local;
             #pragma omp for schedule(static) nowait
             for (int m = 0; m < n; ++m) finishParticle(sorted[m], vector_.ratesAt(m), local);

@@ -4,11 +4,18 @@
 // are called by every thread of the back end's one parallel region:
 //   prepare    (one thread) sizes the arrays
 //   copyIn     (omp for) the particles into cell order
-//   addPairs   (each thread its static share of sorted positions)
-//   ratesAt    (omp for, after a barrier) the threads' sums of a position
-// Cells of R/2 where every periodic axis keeps 5 cells (two images of one
-// neighbour never meet in a trimmed visit), else cells of R, as the CUDA back
-// end chooses.
+//   addPairs   (omp for over blocks(), any schedule) one block of sorted positions
+//   ratesAt    (omp for, after a barrier) the blocks' sums of a position
+// The sums are kept per block, a fixed number of them (twice the processors,
+// fewer where memory asks), not per thread, and added in block order: the
+// rates do not depend on how many threads ran or which took a block, so the
+// thread count may change during a run (ThreadTuner) and restarts stay
+// bit-identical. Blocks are taken dynamically: a thread that another job
+// holds back leaves its next blocks to the others.
+// Cells of R with the rows trimmed along x (reach 1): measured with fewer
+// instructions than cells of R/2 (reach 2) in 2-D (dam break: 136 M against
+// 163 M) and 3-D (periodic box: 958 M against 982 M): the finer rows' shorter
+// ranges waste more of each vector at their ends than the trimming saves.
 #pragma once
 
 #include "VectorPairs.H"
@@ -18,6 +25,8 @@
 #include "case/SceneParameters.H"
 #include "sph/pair/FluidPoint.H"
 #include "sph/timeStep/TimeStepLimits.H"
+
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -48,11 +57,18 @@ public:
     const CellGrid& grid() const { return grid_; }
     CellList& cells() { return cells_; }
 
-    //- Size the copies and the sums for n particles and nThreads threads (one
-    //  thread, inside the parallel region, before copyIn). Only the padding
-    //  needs values: copyIn writes the rest.
-    void prepare(int n, int nThreads)
+    //- The blocks of sorted positions (addPairs' argument: 0 .. blocks() - 1).
+    int blocks() const { return blocks_; }
+
+    //- Size the copies and the sums for n particles (one thread, inside the
+    //  parallel region, before copyIn). Only the padding needs values: copyIn
+    //  writes the rest.
+    void prepare(int n)
     {
+        // Twice the processors (a balance for dynamic taking), at most 256 MB
+        // of sums (4 floats a particle a block), and not below one.
+        const double perBlock = 16.0 * (double(n) + vectorPadding);
+        blocks_ = std::max(1, std::min(2 * omp_get_num_procs(), int(256e6 / perBlock)));
         n_ = n;
         stride_ = std::size_t(n) + vectorPadding;
         for (std::vector<double>* a : {&x_, &y_, &z_})
@@ -64,8 +80,8 @@ public:
         for (int a = 0; a < 8; ++a)
             std::fill(inputs_.begin() + std::ptrdiff_t(a * stride_ + std::size_t(n)),
                       inputs_.begin() + std::ptrdiff_t((a + 1) * stride_), 0.0f);
-        sums_.resize(std::size_t(nThreads));
-        totals_.assign(std::size_t(nThreads), Totals{});
+        sums_.resize(std::size_t(blocks_));
+        totals_.assign(std::size_t(blocks_), Totals{});
     }
 
     //- Sorted position m's particle (index sorted()[m]) into the copies.
@@ -77,12 +93,12 @@ public:
         for (int a = 0; a < 8; ++a) in[std::size_t(a) * stride_] = values[a];
     }
 
-    //- Thread t of nThreads: its share of sorted positions (static, contiguous)
-    //  against their half of the trimmed rows, into its own sums.
-    void addPairs(int t, int nThreads)
+    //- Block b's sorted positions (contiguous) against their half of the
+    //  trimmed rows, into the block's own sums.
+    void addPairs(int b)
     {
         const std::size_t s = stride_;
-        std::vector<float>& mine = sums_[std::size_t(t)];
+        std::vector<float>& mine = sums_[std::size_t(b)];
         mine.assign(4 * s, 0.0f);
         const float* in = inputs_.data();
         const VectorPairArgs<Pair> a{&pair_, &grid_, cells_.cellStart().data(),
@@ -90,13 +106,13 @@ public:
                                                       in + 4 * s, in + 5 * s, in + 6 * s, in + 7 * s},
                                      radius_, reach_};
         VectorPairSums sums{mine.data(), mine.data() + s, mine.data() + 2 * s, mine.data() + 3 * s, 0.0f, 0};
-        const long long begin = (long long)n_ * t / nThreads, end = (long long)n_ * (t + 1) / nThreads;
+        const long long begin = (long long)n_ * b / blocks_, end = (long long)n_ * (b + 1) / blocks_;
         loop_(a, int(begin), int(end), sums);
-        totals_[std::size_t(t)] = Totals{sums.muMax, sums.pairs};
+        totals_[std::size_t(b)] = Totals{sums.muMax, sums.pairs};
     }
 
-    //- The rates at sorted position m: every thread's sums added (muMax and
-    //  pairs are left to addTotals).
+    //- The rates at sorted position m: every block's sums added, in block
+    //  order (muMax and pairs are left to addTotals).
     FluidRates ratesAt(int m) const
     {
         const std::size_t s = stride_, k = std::size_t(m);
@@ -109,7 +125,7 @@ public:
         return r;
     }
 
-    //- The viscous limit's max |mu| and the pair count of all threads.
+    //- The viscous limit's max |mu| and the pair count of all blocks.
     void addTotals(StepLimits& limits) const
     {
         for (const Totals& t : totals_)
@@ -123,20 +139,21 @@ private:
     const Pair& pair_;
     VectorIsa isa_ = VectorIsa::none;
     VectorPairsFunction<Pair> loop_ = nullptr;
-    int reach_ = 2;
+    int reach_ = 1;
     CellGrid grid_;
     double radius_ = 0;
     CellList cells_;
     int n_ = 0;
+    int blocks_ = 1;
     std::vector<double> x_, y_, z_;          //!< positions in cell order, padded
     std::vector<float> inputs_;              //!< v, rho, P, c, m, V: 8 arrays of n + padding
     std::size_t stride_ = 0;                 //!< n + padding: one array of the copies or the sums
-    std::vector<std::vector<float>> sums_;   //!< per thread: acc, drho: 4 arrays of n + padding
+    std::vector<std::vector<float>> sums_;   //!< per block: acc, drho: 4 arrays of n + padding
     struct Totals
     {
         float muMax = 0;
         long long pairs = 0;
     };
-    std::vector<Totals> totals_;             //!< per thread
+    std::vector<Totals> totals_;             //!< per block
 };
 } // namespace sphFoam
