@@ -80,6 +80,9 @@ public:
     //  it does for an adjustable time step. Otherwise a fixed-dt run reads
     //  them only every few steps (Integrator::advance's readLimits).
     virtual bool needsStepLimits() const { return false; }
+    //- How the fluid pairs are looped over, for the log ("" where there is
+    //  nothing to say): the CPU back end's "vector (avx2)" or "scalar".
+    virtual std::string pairLoop() const { return {}; }
     //- True when the results do not depend on the OpenMP thread count: the
     //  time loop may then choose the count by measuring (ThreadTuner.H).
     virtual bool threadCountFree() const { return false; }

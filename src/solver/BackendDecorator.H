@@ -32,6 +32,7 @@ public:
     void written() override { local_->written(); }
     std::size_t countOutside() const override { return local_->countOutside(); }
     bool threadCountFree() const override { return local_->threadCountFree(); }
+    std::string pairLoop() const override { return local_->pairLoop(); }
     //- Both decorators use the step's limits (see Backend).
     bool needsStepLimits() const override { return true; }
 

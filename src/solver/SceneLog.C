@@ -55,8 +55,8 @@ void printScene(const SceneParameters& s, const Backend& b, const Integrator& in
                       << (p.frictionRange == "kernel" ? "the kernel support" : "r0") << ")";
         std::cout << "\n";
     }
-    std::cout << "    instantiation " << b.name() << ", " << omp_get_max_threads() << " thread(s), precision "
-              << realName() << "\n"
-              << std::endl;
+    std::cout << "    instantiation " << b.name() << ", precision " << realName();
+    if (!b.pairLoop().empty()) std::cout << ", pair loop " << b.pairLoop();
+    std::cout << std::endl;
 }
 } // namespace sphFoam

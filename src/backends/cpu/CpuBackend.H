@@ -83,6 +83,11 @@ public:
     //  the scalar loop's are per thread, added in thread order.
     bool threadCountFree() const override { return vector_.enabled(); }
 
+    std::string pairLoop() const override
+    {
+        return vector_.enabled() ? "vector (" + vectorIsaName(vector_.isa()) + ")" : "scalar";
+    }
+
     //- The fluid-fluid loop of a force evaluation:
     //  vector     each unordered pair once over half the trimmed rows, W pairs
     //             at a time (vector/VectorPairLoop.H). The run's loop where
