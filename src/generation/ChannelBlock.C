@@ -217,24 +217,16 @@ FluidBlock ChannelBlock::block() const
 
 void ChannelBlock::fill(ParticleSet& fluid, const SceneParameters& scene) const
 {
-    const TaitEquationOfState eos(scene.rho0, scene.cs, scene.gamma);
     const double mass = scene.rho0 * dx * dx * dx;
     const double surface = depth + 0.5 * dx;
     for (long k = 0; k < nz; ++k)
         for (long j = 0; j < rows[std::size_t(k)]; ++j)
             for (long i = 0; i < nx; ++i)
             {
-                Particle q;
-                q.x = dvec(x0 + (double(i) + 0.5) * dx, rowY(k, j), layerZ(k));
-                q.U = rvec(velocity);
-                if (logLaw) q.U.x = real(profile.u(wallDistance(q.x)));
-                const double p = std::max(0.0, scene.rho0 * (-scene.g.z) * (surface - q.x.z));
-                q.rho = real(eos.density(p));
-                q.p = real(p);
-                q.mass = real(mass);
-                q.patch = -1;
-                q.id = std::int64_t(fluid.size());
-                fluid.push_back(q);
+                const dvec x(x0 + (double(i) + 0.5) * dx, rowY(k, j), layerZ(k));
+                rvec U(velocity);
+                if (logLaw) U.x = real(profile.u(wallDistance(x)));
+                appendHydrostatic(fluid, x, U, surface, mass, scene);
             }
 }
 

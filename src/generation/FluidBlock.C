@@ -55,7 +55,6 @@ void FluidBlock::fill(ParticleSet& fluid, const SceneParameters& scene) const
     const double dx = scene.dx;
     auto count = [&](int a) { return long(std::floor((max[a] - min[a]) / dx + 1e-9)); };
     const long nx = count(0), ny = scene.dimension == 3 ? count(1) : 1, nz = count(2);
-    const TaitEquationOfState eos(scene.rho0, scene.cs, scene.gamma);
     const double mass = scene.rho0 * std::pow(dx, scene.dimension);
     std::mt19937_64 gen(std::hash<std::string>{}(name));
     std::uniform_real_distribution<double> offset(-jitter * dx, jitter * dx);
@@ -72,15 +71,25 @@ void FluidBlock::fill(ParticleSet& fluid, const SceneParameters& scene) const
                     if (scene.dimension == 3) q.x.y += offset(gen);
                     q.x.z += offset(gen);
                 }
-                q.U = rvec(velocity);
-                if (logLaw) q.U.x = real(profile.u(q.x.z));
-                const double p = std::max(0.0, scene.rho0 * (-scene.g.z) * (freeSurface - q.x.z));
-                q.rho = real(eos.density(p));
-                q.p = real(p);
-                q.mass = real(mass);
-                q.patch = -1;
-                q.id = std::int64_t(fluid.size());
-                fluid.push_back(q);
+                rvec U(velocity);
+                if (logLaw) U.x = real(profile.u(q.x.z));
+                appendHydrostatic(fluid, q.x, U, freeSurface, mass, scene);
             }
+}
+
+void appendHydrostatic(ParticleSet& fluid, const dvec& x, const rvec& U, double surface, double mass,
+                       const SceneParameters& scene)
+{
+    const TaitEquationOfState eos(scene.rho0, scene.cs, scene.gamma);
+    Particle q;
+    q.x = x;
+    q.U = U;
+    const double p = std::max(0.0, scene.rho0 * (-scene.g.z) * (surface - q.x.z));
+    q.rho = real(eos.density(p));
+    q.p = real(p);
+    q.mass = real(mass);
+    q.patch = -1;
+    q.id = std::int64_t(fluid.size());
+    fluid.push_back(q);
 }
 } // namespace sphFoam

@@ -49,4 +49,10 @@ struct FluidBlock
     //- Append the block's particles to fluid (ids continue from fluid.size()).
     void fill(ParticleSet& fluid, const SceneParameters& scene) const;
 };
+
+//- Append one fluid particle at x with velocity U, at rest in the hydrostatic
+//  pressure below the free surface z = surface (zero above), its density from
+//  Tait's equation: the start of every fluid block.
+void appendHydrostatic(ParticleSet& fluid, const dvec& x, const rvec& U, double surface, double mass,
+                       const SceneParameters& scene);
 } // namespace sphFoam

@@ -6,10 +6,12 @@
 // their neighbours in another order than the serial run: differences start at
 // float round-off and grow with the flow's sensitivity (the channel, with
 // alpha = 0.0025 and no density diffusion, much more than the dam break). The
-// yardstick is measured in the same test: the serial run on 2 OpenMP threads,
-// which also only changes the summation order, against the serial run on 1;
-// the parallel run must stay within 4 times that spread (and 1e-4 dx, 1e-4
-// max|U| where the spread is smaller still).
+// yardstick is measured in the same test: the serial run with the scalar pair
+// loop (SPHFOAM_CPU_VECTOR=off), which only changes the summation order,
+// against the serial run with the vector one (the run's loop; its sums do not
+// depend on the thread count, so 2 threads against 1 no longer measure the
+// spread: they agree to the bit); the parallel run must stay within 4 times
+// that spread (and 1e-4 dx, 1e-4 max|U| where the spread is smaller still).
 #include "CaseRunner.H"
 #include "RunComparison.H"
 
@@ -23,15 +25,17 @@ using namespace sphFoam;
 
 namespace
 {
-int runSerial(const test::CaseRunner& c, const char* threads, const std::string& args)
+//- A serial run on one thread; scalar: the scalar pair loop.
+int runSerial(const test::CaseRunner& c, bool scalar, const std::string& args)
 {
-    setenv("OMP_NUM_THREADS", threads, 1);
-    const int rc = c.run("sphFoam", args);
     setenv("OMP_NUM_THREADS", "1", 1);
+    if (scalar) setenv("SPHFOAM_CPU_VECTOR", "off", 1);
+    const int rc = c.run("sphFoam", args);
+    if (scalar) unsetenv("SPHFOAM_CPU_VECTOR");
     return rc;
 }
 
-//- The serial runs on 1 and 2 threads and the 2-rank run of a tutorial to
+//- The serial runs (the run's pair loop, and the scalar one) and the 2-rank run of a tutorial to
 //  endTime (pre: the applications before sphFoam), compared at endTime.
 //  edit: a change to every copy of the case before it runs.
 void serialAgainstTwoRanks(const std::string& tutorial, const std::string& name, const std::string& endTime,
@@ -50,14 +54,14 @@ void serialAgainstTwoRanks(const std::string& tutorial, const std::string& name,
         if (edit) edit(*c);
         for (const auto& app : pre) ASSERT_EQ(c->run(app), 0) << c->logTail(app);
     }
-    ASSERT_EQ(runSerial(serial, "1", serialArgs), 0) << serial.logTail("sphFoam");
-    ASSERT_EQ(runSerial(serial2, "2", serialArgs), 0) << serial2.logTail("sphFoam");
+    ASSERT_EQ(runSerial(serial, false, serialArgs), 0) << serial.logTail("sphFoam");
+    ASSERT_EQ(runSerial(serial2, true, serialArgs), 0) << serial2.logTail("sphFoam");
     ASSERT_EQ(parallel.run("decomposePar"), 0) << parallel.logTail("decomposePar");
     ASSERT_EQ(parallel.runParallel("sphFoam", 2), 0) << parallel.logTail("sphFoam-parallel", 40);
     if (parallelLog) *parallelLog = parallel.log("sphFoam-parallel");
     ASSERT_EQ(parallel.run("reconstructPar"), 0) << parallel.logTail("reconstructPar");
     test::expectSameRun(serial.dir(), serial2.dir(), parallel.dir(), endTime, name, "2 ranks against serial",
-                        "serial on 2 threads against 1");
+                        "serial, scalar loop against vector");
 }
 } // namespace
 
