@@ -37,7 +37,11 @@ sphfoam_test_dir(sph sphFoamSolver)
 # Validation: whole tutorial runs through the installed applications (minutes).
 sphfoam_test_dir(validation sphFoamIO sphFoamPostProcessing SERIAL)
 add_dependencies(test_validation sphFoam blockParticles postProcess channelDesign decomposePar reconstructPar)
-sphfoam_test_dir(cpuBackend sphFoamCpu)
+sphfoam_test_dir(cpuBackend sphFoamCpu sphFoamIO)
+target_sources(test_cpuBackend PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/validation/CaseRunner.C
+                                       ${CMAKE_CURRENT_SOURCE_DIR}/validation/RunComparison.C)
+target_include_directories(test_cpuBackend PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(test_cpuBackend sphFoam blockParticles channelDesign)
 sphfoam_test_dir(openChannel sphFoamOpenChannel)
 add_dependencies(test_openChannel channelDesign)
 sphfoam_test_dir(postProcessing sphFoamPostProcessing)
