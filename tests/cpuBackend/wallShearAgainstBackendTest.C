@@ -7,6 +7,7 @@
 #include "CpuBackendFactory.H"
 #include "ParticleSet.H"
 #include "WallShear.H"
+#include "postProcessing/WallShearChannel.H"
 #include "case/SceneParameters.H"
 #include "solver/Backend.H"
 #include "sph/integrators/UpdateStep.H"
@@ -20,7 +21,10 @@ using namespace sphFoam;
 
 namespace
 {
-constexpr double L = 0.6, B = 0.5, H = 0.3, dx = 0.05, dxc = 0.02, dt = 0.05;
+using namespace test::wallShearChannel;
+constexpr double dt = 0.05;
+
+ParticleSet fluid(double jitter) { return test::wallShearChannel::fluid(jitter, false); }
 
 SceneParameters channel(double CroughBed, double CroughWalls)
 {
@@ -49,35 +53,6 @@ SceneParameters channel(double CroughBed, double CroughWalls)
     return s;
 }
 
-ParticleSet walls()
-{
-    ParticleSet w("boundary");
-    for (int i = 0; i < int(std::lround(L / dxc)); ++i)
-    {
-        for (int j = 0; j <= int(std::lround(B / dxc)); ++j) w.push_back(dvec(i * dxc, j * dxc, 0), rvec(), 1000, 0, 0, 0, 0);
-        for (int k = 1; k <= int(std::lround(2 * H / dxc)); ++k)
-            for (const double y : {0.0, B}) w.push_back(dvec(i * dxc, y, k * dxc), rvec(), 1000, 0, 0, 1, 0);
-    }
-    return w;
-}
-
-ParticleSet fluid(double jitter)
-{
-    ParticleSet f("fluid");
-    for (int i = 0; i < int(std::lround(L / dx)); ++i)
-        for (int j = 0; j < int(std::lround(B / dx)); ++j)
-            for (int k = 0; k < int(std::lround(H / dx)); ++k)
-            {
-                // Off the lattice (0.5 dx: the layers' distances to the walls
-                // fill [0, 2 dx], most near the ends, so a range off by 2 %
-                // changes who touches them).
-                const auto off = [&](int axis) { return jitter * dx * std::sin(12.9898 * (i + 31 * j + 977 * k) + 78.233 * axis); };
-                const dvec x((i + 0.5) * dx + off(0), (j + 0.5) * dx + off(1), (k + 0.5) * dx + off(2));
-                const rvec U(real(1 + 3 * x.z + 0.5 * x.y), real(0.1 * std::sin(7 * x.x)), real(0.05 * (j - 4.5)));
-                f.push_back(x, U, 1000, 0, 0.125f, ParticleSet::fluidPatch, std::int64_t(f.size()));
-            }
-    return f;
-}
 
 //- U after one Euler stage (RK3's first: y + dt F) of the back end, by id.
 std::map<std::int64_t, rvec> eulerStage(const SceneParameters& s, const ParticleSet& f, const ParticleSet& w)

@@ -3,7 +3,7 @@
 // fluid particles for the boundary terms, calling the SPH_HD pair evaluators of
 // src/sph (the fluid pair: FluidPair; the walls: WallInteraction). The run's
 // fluid loop is the vector one (vector/VectorPairLoop.H: the same terms on
-// SIMD lanes, over trimmed rows of cells of R/2) where the processor and the
+// SIMD lanes, over rows of cells of R trimmed to the sphere) where the processor and the
 // build have it; the scalar symmetric loop is the reference (tests, and
 // SPHFOAM_CPU_VECTOR=off), and a gather form (full stencil, as the CUDA back
 // end runs it) is kept for tests. Template over the scene's options; the factory

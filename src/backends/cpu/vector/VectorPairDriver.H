@@ -44,11 +44,9 @@ public:
         isa_ = chosenVectorIsa();
         loop_ = vectorPairsFor<Pair>(isa_);
         if (!loop_) isa_ = VectorIsa::none;
-        const double R = scene.interactionRadius();
-        for (int ax = 0; ax < 3; ++ax)
-            if (scene.periodic[ax] && std::floor((scene.upper[ax] - scene.lower[ax]) / (R / reach_) * (1 - 1e-12)) < 2 * reach_ + 1)
-                reach_ = 1;
-        grid_ = CellGrid(scene.lower, scene.upper, R / reach_, scene.dimension, scene.periodic);
+        // Cells of R (reach 1): the back end's own grid, whose periodic axes
+        // already have the 3 cells a reach of 1 needs.
+        grid_ = CellGrid(scene.lower, scene.upper, scene.interactionRadius(), scene.dimension, scene.periodic);
         radius_ = std::sqrt(double(pair.kernel.support2())) * (1 + RowCursor::radiusMargin);
     }
 
@@ -139,7 +137,7 @@ private:
     const Pair& pair_;
     VectorIsa isa_ = VectorIsa::none;
     VectorPairsFunction<Pair> loop_ = nullptr;
-    int reach_ = 1;
+    const int reach_ = 1;   //!< cells of R (see the header comment)
     CellGrid grid_;
     double radius_ = 0;
     CellList cells_;
