@@ -400,7 +400,16 @@ void writeDiscretisation(const DesignLines& o, const ChannelDesign& d)
           "inflow channel: domain start, the inlet's buffer of " + std::to_string(bufferColumns) + " columns + 2 dx (m)");
     o.num("domainDownstream", d.run.length + support + 2 * d.dx,
           "inflow channel: domain end, length + 3 h + 2 dx past the outlet (m)");
-    if (!d.threeD()) return;
+    if (!d.threeD())
+    {
+        // A 2-D design run as a 3-D slab periodic across y (no side walls: the
+        // 3-D path's own error, without the walls' share of the shear): H wide
+        // in whole dx, and at least the 3 kernel supports a periodic axis needs.
+        const long columns = std::max(std::lround(d.H / d.dx), long(std::ceil(3 * support / d.dx - 1e-9)));
+        o.num("slabWidth", double(columns) * d.dx,
+              "3-D slab periodic across y: width, " + std::to_string(columns) + " columns (m)");
+        return;
+    }
     // Across the width (blockParticles' channel, centred on y = 0): its side
     // walls |y| = y0 + m z reach y0 + m domainTop at the top, y0 below
     // B/2 + sqrt(1 + m^2) dx (src/generation/ChannelBlock.H); 3 h beyond.

@@ -85,6 +85,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Tutorial{"openChannel/periodicChannel2D", "0.02", {"channelDesign", "blockParticles"}},
                       Tutorial{"openChannel/inflowChannel2D", "0.02", {"channelDesign", "blockParticles"}},
                       Tutorial{"openChannel/paperChannel2D", "0.0005", {"blockParticles"}},
+                      Tutorial{"openChannel/periodicChannel3D", "0.02", {"channelDesign", "blockParticles"}},
                       Tutorial{"openChannel/rectangularChannel3D", "0.02", {"channelDesign", "blockParticles"}},
                       Tutorial{"openChannel/trapezoidalChannel3D", "0.02", {"channelDesign", "blockParticles"}}),
     [](const ::testing::TestParamInfo<Tutorial>& i) { return std::filesystem::path(i.param.path).filename().string(); });

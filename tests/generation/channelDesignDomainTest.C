@@ -74,3 +74,42 @@ INSTANTIATE_TEST_SUITE_P(Sections, ChannelFromDesign,
                       Section{"trapezoid", "trapezoidal", 2, 1.5}, Section{"trapezoidFlat", "trapezoidal", 1, 3},
                       Section{"trapezoidNarrowBed", "trapezoidal", 0.5, 1.5}),
     [](const ::testing::TestParamInfo<Section>& i) { return std::string(i.param.name); });
+
+namespace
+{
+// periodicChannel3D's blockParticlesDict: a 2-D design as a slab periodic across y.
+const char* slabDict = R"(FoamFile { version 2.0; format ascii; class dictionary; object blockParticlesDict; }
+#include "channelDesign"
+dimension 3;
+domain { lower (0 0 $domainBottom); upper ($length $slabWidth $domainTop); periodic (x y); }
+channel
+{
+    section rectangular; acrossWidth periodic; depth $H;
+    velocityProfile { type logLaw; a $a; b $b; ks $ks; }
+}
+)";
+} // namespace
+
+//- A 2-D design's slabWidth: whole columns of dx, at least the 3 supports of
+//  3 h a periodic axis needs, and the slab holds nx x columns x nz particles
+//  with a bed and nothing else; shallow and deep designs alike.
+TEST(SlabFromDesign, wholeColumnsAtLeastThreeSupportsAndTheDesignsLayers)
+{
+    for (double q : {0.5, 2.0, 40.0})
+    {
+        const std::string inputs = "q " + formatScalar(q) + "; S0 0.01; n 0.02; alpha 0.0025; lengthOverH 3.5;";
+        const auto d = openChannel::designFromDictionary(Dictionary::parse(inputs, "channelDesignDict"), ".");
+        const std::string text = openChannel::designDictText(d);
+        const Dictionary design = Dictionary::parse(text, "channelDesign");
+        const double width = design.get<double>("slabWidth"), columns = width / d.dx;
+        EXPECT_NEAR(columns, std::round(columns), 1e-9) << "q " << q;
+        EXPECT_GE(columns, 9 - 1e-9) << "q " << q;   // hdx 1: 3 supports of 3 h
+        EXPECT_GE(width, d.H - d.dx / 2) << "q " << q;
+
+        ChannelCase c("slab-q" + formatScalar(q));
+        c.files = {{"system/channelDesign", text}, {"system/blockParticlesDict", slabDict}};
+        const GeneratedCase g = c.generate();
+        EXPECT_EQ(long(g.fluid.size()), d.run.nx * std::lround(columns) * d.run.nz) << "q " << q;
+        EXPECT_EQ(g.patches, (std::vector<std::string>{"bed"})) << "q " << q;
+    }
+}

@@ -147,6 +147,7 @@ INSTANTIATE_TEST_SUITE_P(Short, Tutorials,
                       Tutorial{"openChannel/periodicChannel2D", "0.05"},
                       Tutorial{"openChannel/inflowChannel2D", "0.05"},
                       Tutorial{"openChannel/paperChannel2D", "0.001"},
+                      Tutorial{"openChannel/periodicChannel3D", "0.05"},
                       Tutorial{"openChannel/rectangularChannel3D", "0.05"},
                       Tutorial{"openChannel/trapezoidalChannel3D", "0.05"},
                       Tutorial{"openChannel/calibration", "", "-j 2 -endTime 0.02", 9},
@@ -159,7 +160,8 @@ TEST(TutorialsList, coversEveryTutorial)
     std::set<std::string> listed{"validation/hydrostaticTank2D", "damBreak/damBreak2D", "openChannel/ljOnlyChannel2D",
                                  "openChannel/periodicChannel2D", "openChannel/inflowChannel2D",
                                  "openChannel/paperChannel2D", "openChannel/calibration", "openChannel/designTargets",
-                                 "openChannel/rectangularChannel3D", "openChannel/trapezoidalChannel3D"};
+                                 "openChannel/periodicChannel3D", "openChannel/rectangularChannel3D",
+                                 "openChannel/trapezoidalChannel3D"};
     for (const auto& e : fs::recursive_directory_iterator(sourceDir / "tutorials"))
         if (e.path().filename() == "Allrun" && !isOutput(fs::relative(e.path(), sourceDir / "tutorials")))
             EXPECT_TRUE(listed.count(fs::relative(e.path().parent_path(), sourceDir / "tutorials").string()))
