@@ -66,6 +66,7 @@ public:
         wallGrid_ = CellGrid(scene.lower, scene.upper, std::min(wallCell, scene.interactionRadius()), scene.dimension,
                              scene.periodic);
         boundaryCells_.build(boundaryX_, wallGrid_);   // static: indexed once
+        markWallCells();
         const std::size_t n = fluid_.size();
         x0_.resize(n); v0_.resize(n); rho0_.resize(n);
         acc_.resize(n); drho_.resize(n); points_.resize(n);
@@ -353,16 +354,19 @@ private:
         const int* bsorted = boundaryCells_.sorted().data();
         const dvec xi = fluid_.x[i];
         WallSum walls = wall_.begin(rates, g_);
-        boundaryCells_.forEachNeighbourRange(xi, [&](int begin, int end, const dvec& shift)
-        {
-            const dvec xs = xi - shift;
-            for (int k = begin; k < end; ++k)
+        int c[3];
+        wallGrid_.cellCoords(xi, c);
+        if (nearWall_[std::size_t(wallGrid_.cellIndex(c[0], c[1], c[2]))])
+            forEachNeighbourRow(wallGrid_, boundaryCells_.cellStart().data(), c, [&](const NeighbourRow& row)
             {
-                const int j = bsorted[k];
-                const rvec r(xs - boundaryX_[j]);
-                wall_.add(walls, r, magSqr(r), boundaryPatch_[j]);
-            }
-        });
+                const dvec xs = xi - row.shift;
+                for (int k = row.begin; k < row.end; ++k)
+                {
+                    const int j = bsorted[k];
+                    const rvec r(xs - boundaryX_[j]);
+                    wall_.add(walls, r, magSqr(r), boundaryPatch_[j]);
+                }
+            });
         const int patch = fluid_.patch[i];
         const WallFinished f = wall_.finish(walls, rates, points_[i].v, patch == ParticleSet::inflowPatch,
                                             patch == ParticleSet::ghostPatch);
@@ -373,6 +377,25 @@ private:
         local.maxMu = std::max(local.maxMu, double(f.mu));
         local.maxSpeed = std::max(local.maxSpeed, double(f.speed2));
         local.pairs += f.pairs;
+    }
+
+    //- nearWall_: the wall cells whose neighbour rows hold a boundary
+    //  particle. Most fluid lies away from the walls, and its visit of the
+    //  empty rows cost ~300 instructions a particle (dam break, 2-D): the
+    //  flag skips it. The boundary is static, so this is done once.
+    void markWallCells()
+    {
+        const int* start = boundaryCells_.cellStart().data();
+        nearWall_.assign(std::size_t(wallGrid_.nCells()), 0);
+        int c[3];
+        for (c[2] = 0; c[2] < wallGrid_.nCells(2); ++c[2])
+            for (c[1] = 0; c[1] < wallGrid_.nCells(1); ++c[1])
+                for (c[0] = 0; c[0] < wallGrid_.nCells(0); ++c[0])
+                {
+                    bool any = false;
+                    forEachNeighbourRow(wallGrid_, start, c, [&](const NeighbourRow& row) { any |= row.end > row.begin; });
+                    nearWall_[std::size_t(wallGrid_.cellIndex(c[0], c[1], c[2]))] = any;
+                }
     }
 
     template<class T>
@@ -395,6 +418,7 @@ private:
     CellList fluidCells_, boundaryCells_;
     std::vector<dvec> boundaryX_;
     std::vector<int> boundaryPatch_;
+    std::vector<char> nearWall_;   //!< by wall cell: a boundary particle in its neighbour rows
 
     std::vector<dvec> x0_;
     std::vector<rvec> v0_;
