@@ -46,20 +46,21 @@ Calibration readCalibration(const std::filesystem::path& file)
     return c;
 }
 
-std::filesystem::path defaultCalibrationFile()
+std::filesystem::path defaultCalibrationFile(CalibrationDimension dim)
 {
+    const char* name = dim == CalibrationDimension::threeD ? "calibration3D" : "calibration";
     if (const char* dir = std::getenv("SPHFOAM_PROJECT_DIR"))
     {
-        const std::filesystem::path p = std::filesystem::path(dir) / "etc" / "openChannel" / "calibration";
+        const std::filesystem::path p = std::filesystem::path(dir) / "etc" / "openChannel" / name;
         if (std::filesystem::exists(p)) return p;
     }
-    return std::filesystem::path(SPHFOAM_OPENCHANNEL_ETC_DIR) / "calibration";
+    return std::filesystem::path(SPHFOAM_OPENCHANNEL_ETC_DIR) / name;
 }
 
-Calibration calibrationByName(const std::string& name, const std::filesystem::path& file)
+Calibration calibrationByName(const std::string& name, const std::filesystem::path& file, CalibrationDimension dim)
 {
     if (name == "paper") return paperCalibration();
-    if (name == "sphFoam") return readCalibration(file.empty() ? defaultCalibrationFile() : file);
+    if (name == "sphFoam") return readCalibration(file.empty() ? defaultCalibrationFile(dim) : file);
     throw FatalError("unknown calibration '" + name + "' (valid: sphFoam paper)");
 }
 } // namespace openChannel

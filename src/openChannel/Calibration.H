@@ -34,11 +34,19 @@ Calibration paperCalibration();
 //- Read a calibration dictionary (FatalIOError naming file:line on a bad value).
 Calibration readCalibration(const std::filesystem::path& file);
 
-//- The shipped calibration file: $SPHFOAM_PROJECT_DIR/etc/openChannel/calibration
-//  when that variable is set and the file exists, else the source tree's copy.
-std::filesystem::path defaultCalibrationFile();
+//- Which runs a calibration was fitted on: 2-D x-z channels, or 3-D slabs
+//  (periodic across the width, a bed and no side walls). The two differ: a
+//  3-D flow mixes less at the same alpha and Da (doc/physics.md 5.4), so a
+//  3-D section is designed with the 3-D one.
+enum class CalibrationDimension { twoD, threeD };
 
-//- By name; sphFoam reads file (defaultCalibrationFile() when empty).
-Calibration calibrationByName(const std::string& name, const std::filesystem::path& file = {});
+//- The shipped calibration file, etc/openChannel/calibration (2-D) or
+//  calibration3D: under $SPHFOAM_PROJECT_DIR when that variable is set and
+//  the file exists, else the source tree's copy.
+std::filesystem::path defaultCalibrationFile(CalibrationDimension dim = CalibrationDimension::twoD);
+
+//- By name; sphFoam reads file (defaultCalibrationFile(dim) when empty).
+Calibration calibrationByName(const std::string& name, const std::filesystem::path& file = {},
+                              CalibrationDimension dim = CalibrationDimension::twoD);
 } // namespace openChannel
 } // namespace sphFoam

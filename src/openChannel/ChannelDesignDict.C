@@ -104,7 +104,11 @@ DesignInputs readDesignInputs(const Dictionary& dict, const std::filesystem::pat
         if (!std::filesystem::exists(calibrationFile))
             dict.fatal("calibrationFile", "names a file that does not exist: " + calibrationFile.string());
     }
-    in.calibration = calibrationByName(calibration, calibrationFile);
+    // A 3-D section takes the calibration of 3-D runs (calibration3D), a wide
+    // one that of 2-D runs; a calibrationFile is taken as given.
+    in.calibration = calibrationByName(calibration, calibrationFile,
+                                       in.section == SectionShape::wide ? CalibrationDimension::twoD
+                                                                        : CalibrationDimension::threeD);
 
     in.run.length = dict.getOrDefault<double>("length", 0.0);
     if (dict.found("length") && !(in.run.length > 0)) dict.fatalExpects("length", "a positive scalar (m)");

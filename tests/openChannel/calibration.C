@@ -1,7 +1,9 @@
 // The shipped calibration file is this solver's own (the calibration tutorial
 // regenerates it); both named calibrations read.
 #include "Calibration.H"
+#include "ChannelDesignDict.H"
 
+#include "dictionary/Dictionary.H"
 #include "error/error.H"
 
 #include <gtest/gtest.h>
@@ -56,4 +58,29 @@ TEST(openChannelCalibration, badFileNamesLine)
     EXPECT_DOUBLE_EQ(c.calpha.slope, 600);
     EXPECT_EQ(c.source, "not stated");
     std::filesystem::remove_all(dir);
+}
+
+// The 3-D calibration (tutorials/openChannel/calibration3D's slabs) is shipped
+// beside the 2-D one and differs from it; a rectangular or trapezoidal section
+// is designed with it, a wide (2-D) one with the 2-D file, and the design
+// names the file it took.
+TEST(openChannelCalibration, aThreeDSectionTakesTheThreeDCalibration)
+{
+    const Calibration c2 = readCalibration(defaultCalibrationFile(CalibrationDimension::twoD));
+    const Calibration c3 = readCalibration(defaultCalibrationFile(CalibrationDimension::threeD));
+    EXPECT_EQ(std::filesystem::path(c3.file).filename(), "calibration3D");
+    EXPECT_NE(c3.source.find("calibration3D"), std::string::npos) << c3.source;
+    EXPECT_TRUE(c3.Ce != c2.Ce || c3.calpha.slope != c2.calpha.slope) << "the 3-D file repeats the 2-D one";
+    using sphFoam::Dictionary;
+    const auto wide = designFromDictionary(Dictionary::parse("q 2; S0 0.01; n 0.02; alpha 0.0025;", "wide"), ".");
+    const auto rect = designFromDictionary(
+        Dictionary::parse("section rectangular; width 2; Q 8.4; S0 0.01; n 0.015; alpha 0.0025; lengthOverH 1.5;", "rect"),
+        ".");
+    const auto trap = designFromDictionary(
+        Dictionary::parse("section trapezoidal; width 2; sideSlope 1.5; Q 13.5; S0 0.01; n 0.025; alpha 0.0025; "
+                          "lengthOverH 1.25;", "trap"), ".");
+    EXPECT_EQ(std::filesystem::path(wide.inputs.calibration.file).filename(), "calibration");
+    EXPECT_EQ(std::filesystem::path(rect.inputs.calibration.file).filename(), "calibration3D");
+    EXPECT_EQ(std::filesystem::path(trap.inputs.calibration.file).filename(), "calibration3D");
+    EXPECT_NE(designDictText(rect).find("calibration3D"), std::string::npos);
 }

@@ -151,6 +151,7 @@ INSTANTIATE_TEST_SUITE_P(Short, Tutorials,
                       Tutorial{"openChannel/rectangularChannel3D", "0.05"},
                       Tutorial{"openChannel/trapezoidalChannel3D", "0.05"},
                       Tutorial{"openChannel/calibration", "", "-j 2 -endTime 0.02", 9},
+                      Tutorial{"openChannel/calibration3D", "", "-j 2 -endTime 0.02", 5},
                       Tutorial{"openChannel/designTargets", "", "-j 2 -endTime 0.02", 6},
                       Tutorial{"openChannel/designTargets3D", "", "-j 2 -endTime 0.02", 7}),
     [](const ::testing::TestParamInfo<Tutorial>& i) { return fs::path(i.param.path).filename().string(); });
@@ -160,7 +161,8 @@ TEST(TutorialsList, coversEveryTutorial)
 {
     std::set<std::string> listed{"validation/hydrostaticTank2D", "damBreak/damBreak2D", "openChannel/ljOnlyChannel2D",
                                  "openChannel/periodicChannel2D", "openChannel/inflowChannel2D",
-                                 "openChannel/paperChannel2D", "openChannel/calibration", "openChannel/designTargets",
+                                 "openChannel/paperChannel2D", "openChannel/calibration", "openChannel/calibration3D",
+                                 "openChannel/designTargets",
                                  "openChannel/designTargets3D",
                                  "openChannel/periodicChannel3D", "openChannel/rectangularChannel3D",
                                  "openChannel/trapezoidalChannel3D"};
