@@ -7,7 +7,8 @@
 // profile, whose sums are the section's A and Q, and reports the same
 // bedShare as wallShear beside the design's, and the bed's shear velocity at
 // the axis from wallShear's bins there. Seconds, not a physics check:
-// the flow is 0.1 s old.
+// the flow is 0.1 s old. And the slab of the 2-D design against the 2-D
+// channel at time 0 (below).
 #include "CaseRunner.H"
 
 #include "dictionary/Dictionary.H"
@@ -68,4 +69,30 @@ TEST(OpenChannel3D, wallShearAtTheWriteTimesAndTheCrossSection)
         if (row[0] == 0 && std::abs(row[3] - s.get<double>("yCentre")) < dx) { tau += row[5]; ++bins; }
     ASSERT_EQ(bins, 2);   // the columns either side of the axis (20 across the width)
     EXPECT_NEAR(s.get<double>("vstarCentre"), std::sqrt(tau / bins / 1000), 1e-5 * s.get<double>("vstarCentre"));
+}
+
+// The 3-D path's own error: periodicChannel3D is periodicChannel2D's design
+// as a slab periodic across y, built by the channel block (acrossWidth
+// periodic). Before any flow (time 0: both start from the design's log law),
+// postProcess -func openChannel must read the slab as the 2-D channel: the
+// same H, q, n, log-law fit and RMS to float rounding of the summaries (a
+// wrong slab volume, width or column count would move H and q by a layer's
+// or a column's share, ~1/10; a 3-D profile binning error, a and b). What the
+// two then do in time differs by the physics of 3-D (doc/physics.md 5.4).
+TEST(OpenChannel3D, aSlabOfTheTwoDDesignAnalysesAsTheTwoDChannelAtTimeZero)
+{
+    Dictionary summary[2];
+    int k = 0;
+    for (const char* tutorial : {"openChannel/periodicChannel2D", "openChannel/periodicChannel3D"})
+    {
+        test::CaseRunner c(tutorial, std::string("slab") + std::to_string(k));
+        ASSERT_EQ(c.run("channelDesign"), 0) << c.logTail("channelDesign");
+        ASSERT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
+        ASSERT_EQ(c.run("postProcess", "-func openChannel -time 0"), 0) << c.logTail("postProcess");
+        summary[k++] = Dictionary::read(c.dir() / "postProcessing/openChannel/0/summary.dat");
+    }
+    for (const char* key : {"H", "q", "V", "n", "a", "b", "logLawRms"})
+        EXPECT_NEAR(summary[1].get<double>(key), summary[0].get<double>(key),
+                    1e-6 * std::abs(summary[0].get<double>(key))) << key;
+    EXPECT_GT(summary[0].get<double>("a"), 0);
 }
