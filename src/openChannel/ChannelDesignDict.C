@@ -409,7 +409,11 @@ void writeDiscretisation(const DesignLines& o, const ChannelDesign& d)
         // A 2-D design run as a 3-D slab periodic across y (no side walls: the
         // 3-D path's own error, without the walls' share of the shear): H wide
         // in whole dx, and at least the 3 kernel supports a periodic axis needs.
-        const long columns = std::max(std::lround(d.H / d.dx), long(std::ceil(3 * support / d.dx - 1e-9)));
+        long columns = std::max(std::lround(d.H / d.dx), long(std::ceil(3 * support / d.dx - 1e-9)));
+        // At exactly 3 supports (9 dx when h = dx) the cell grid's period / 3
+        // may round an ulp below the radius, and sphFoam refuses the period:
+        // take a column more whenever the grid's own test would fail.
+        while (double(columns) * d.dx / 3 < support) ++columns;
         o.num("slabWidth", double(columns) * d.dx,
               "3-D slab periodic across y: width, " + std::to_string(columns) + " columns (m)");
         return;

@@ -8,6 +8,7 @@
 #include "ChannelCase.H"
 
 #include "ChannelDesignDict.H"
+#include "CellGrid.H"
 
 #include <cmath>
 
@@ -111,5 +112,24 @@ TEST(SlabFromDesign, wholeColumnsAtLeastThreeSupportsAndTheDesignsLayers)
         const GeneratedCase g = c.generate();
         EXPECT_EQ(long(g.fluid.size()), d.run.nx * std::lround(columns) * d.run.nz) << "q " << q;
         EXPECT_EQ(g.patches, (std::vector<std::string>{"bed"})) << "q " << q;
+    }
+}
+
+//- The slab's period across y is one the cell grid takes: at 8 layers (Da
+//  0.125, the 3-D calibration's criterion) H in whole dx is 8 columns, fewer
+//  than the 3 supports of 3 h, so the width is 9 dx = exactly 3 supports, and
+//  period / 3 must not round below the interaction radius (it did for some dx,
+//  and sphFoam refused the slab channelDesign had written). Several dx, since
+//  whether the quotient rounds down depends on dx's last bits.
+TEST(SlabFromDesign, itsPeriodAcrossYHoldsThreeCellsOfTheInteractionRadius)
+{
+    for (double dx : {0.0721, 0.07213, 0.0722, 0.12500000375, 0.1 / 3, 0.0654321, 0.0711111})
+    {
+        const std::string inputs = "q 2; S0 0.01; n 0.02; alpha 0.0025; lengthOverH 3.5; dx " + formatScalar(dx) + ";";
+        const auto d = openChannel::designFromDictionary(Dictionary::parse(inputs, "channelDesignDict"), ".");
+        const Dictionary design = Dictionary::parse(openChannel::designDictText(d), "channelDesign");
+        const double width = design.get<double>("slabWidth"), h = d.inputs.run.hdx * d.dx;
+        EXPECT_NO_THROW(CellGrid(dvec(0, 0, -3 * h), dvec(1, width, 1), 3 * h, 3, {false, true, false}))
+            << "dx " << dx << ", slabWidth " << width << " = " << width / d.dx << " dx";
     }
 }
