@@ -33,7 +33,10 @@ dvec canonical(dvec p, const CellGrid& grid, double tol)
 std::string GeneratedCase::domainDictText() const
 {
     std::ostringstream os;
-    os.precision(12);
+    // Every digit (17 significant): sphFoam's cell grid and periods must be
+    // the generator's to the last bit, or a period of exactly 3 interaction
+    // radii reads back as less (dx rounded up, the corners down).
+    os.precision(17);
     os << foamFileHeader("dictionary", "domain", "constant").toString()
        << "// Written by blockParticles: read by sphFoam for the cell grid and periodicity.\n\n"
        << "dimension       " << scene.dimension << ";\n"

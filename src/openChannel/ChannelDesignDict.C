@@ -410,9 +410,9 @@ void writeDiscretisation(const DesignLines& o, const ChannelDesign& d)
         // 3-D path's own error, without the walls' share of the shear): H wide
         // in whole dx, and at least the 3 kernel supports a periodic axis needs.
         long columns = std::max(std::lround(d.H / d.dx), long(std::ceil(3 * support / d.dx - 1e-9)));
-        // At exactly 3 supports (9 dx when h = dx) the cell grid's period / 3
-        // may round an ulp below the radius, and sphFoam refuses the period:
-        // take a column more whenever the grid's own test would fail.
+        // At exactly 3 supports (9 dx when h = dx) period / 3 must not round
+        // below the radius, or sphFoam's cell grid refuses the period: its
+        // own test, a column more where it would fail.
         while (double(columns) * d.dx / 3 < support) ++columns;
         o.num("slabWidth", double(columns) * d.dx,
               "3-D slab periodic across y: width, " + std::to_string(columns) + " columns (m)");

@@ -115,21 +115,30 @@ TEST(SlabFromDesign, wholeColumnsAtLeastThreeSupportsAndTheDesignsLayers)
     }
 }
 
-//- The slab's period across y is one the cell grid takes: at 8 layers (Da
-//  0.125, the 3-D calibration's criterion) H in whole dx is 8 columns, fewer
-//  than the 3 supports of 3 h, so the width is 9 dx = exactly 3 supports, and
-//  period / 3 must not round below the interaction radius (it did for some dx,
-//  and sphFoam refused the slab channelDesign had written). Several dx, since
-//  whether the quotient rounds down depends on dx's last bits.
+//- The slab's period across y is one sphFoam's cell grid takes: at 8 layers
+//  (Da 0.125, the 3-D calibration's criterion) H in whole dx is 8 columns,
+//  fewer than the 3 supports of 3 h, so the width is 9 dx = exactly 3
+//  supports, and period / 3 must not round below the interaction radius. It
+//  did, two ways: the design's 9 dx for some dx, and constant/domain's dx
+//  and corners written to 12 digits (dx rounded up, the period down). The
+//  slab goes through blockParticles and its constant/domain, read back as
+//  sphFoam reads it; several dx, since the rounding depends on dx's last bits.
 TEST(SlabFromDesign, itsPeriodAcrossYHoldsThreeCellsOfTheInteractionRadius)
 {
-    for (double dx : {0.0721, 0.07213, 0.0722, 0.12500000375, 0.1 / 3, 0.0654321, 0.0711111})
+    for (double q : {0.5, 1.0, 2.0, 3.3, 6.666667, 13.0, 40.0})
     {
-        const std::string inputs = "q 2; S0 0.01; n 0.02; alpha 0.0025; lengthOverH 3.5; dx " + formatScalar(dx) + ";";
-        const auto d = openChannel::designFromDictionary(Dictionary::parse(inputs, "channelDesignDict"), ".");
-        const Dictionary design = Dictionary::parse(openChannel::designDictText(d), "channelDesign");
-        const double width = design.get<double>("slabWidth"), h = d.inputs.run.hdx * d.dx;
-        EXPECT_NO_THROW(CellGrid(dvec(0, 0, -3 * h), dvec(1, width, 1), 3 * h, 3, {false, true, false}))
-            << "dx " << dx << ", slabWidth " << width << " = " << width / d.dx << " dx";
+        const std::string inputs = "q " + formatScalar(q) + "; S0 0.01; n 0.02; alpha 0.0025; lengthOverH 3.5;";
+        const double H = openChannel::designFromDictionary(Dictionary::parse(inputs, "channelDesignDict"), ".").H;
+        const auto d = openChannel::designFromDictionary(
+            Dictionary::parse(inputs + " dx " + formatScalar(H / 8, 17) + ";", "channelDesignDict"), ".");
+        const double dx = d.dx;
+        ChannelCase c("slab-dx" + formatScalar(dx));
+        c.files = {{"system/channelDesign", openChannel::designDictText(d)}, {"system/blockParticlesDict", slabDict}};
+        SceneParameters domain;
+        domain.readDomain(Dictionary::parse(c.generate().domainDictText(), "constant/domain"));
+        domain.hdx = d.inputs.run.hdx;
+        EXPECT_NO_THROW(CellGrid(domain.lower, domain.upper, 3 * domain.h(), 3, domain.periodic))
+            << "dx " << dx << ", period across y " << domain.upper.y - domain.lower.y << " = "
+            << (domain.upper.y - domain.lower.y) / domain.dx << " dx";
     }
 }
