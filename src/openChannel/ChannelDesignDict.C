@@ -69,6 +69,9 @@ void readSection(const Dictionary& dict, DesignInputs& in)
                         "the bottom width in m^2/s)");
     if (dict.found("Q") && in.section == SectionShape::wide)
         dict.fatal("Q", "is the total discharge of a 3-D section: section wide takes q (m^2/s per unit width)");
+    if (in.section != SectionShape::wide && !dict.found("Q") && !dict.found("q"))
+        dict.fatal("Q", "(the discharge, m^3/s) or 'q' (Q/B per unit of the bottom width, m^2/s) is required for "
+                        "section " + section);
     in.Q = optionalScalar(dict, "Q");
     in.q = in.Q ? 0.0 : dict.get<double>("q");
     if (!dict.found("walls")) return;

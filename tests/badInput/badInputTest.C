@@ -213,6 +213,10 @@ std::vector<BadInput> catalogue()
          {"channelDesignDict:", "keyword 'section'", "rectangular needs 'width'"}},
         {"designNegativeSideSlope", channel, "channelDesign", [](const CaseRunner& c) { append(c, "system/channelDesignDict", "section trapezoidal;\nwidth 1;\nsideSlope -1;\n"); },
          {"channelDesignDict:", "keyword 'sideSlope'", "non-negative"}},
+        {"designSectionWithoutDischarge", channel, "channelDesign", [](const CaseRunner& c) {
+             replace(c, "system/channelDesignDict", "q               2;", "");
+             append(c, "system/channelDesignDict", "section rectangular;\nwidth 2;\n");
+         }, {"channelDesignDict:", "keyword 'Q'", "or 'q'", "required for section rectangular"}},
         {"designUnknownSection", channel, "channelDesign", [](const CaseRunner& c) { append(c, "system/channelDesignDict", "section oval;\n"); },
          {"channelDesignDict:", "keyword 'section'", "(wide rectangular trapezoidal)", "'oval'"}},
         {"postProcessNotAChannel", tank, "postProcess", [](const CaseRunner&) {}, {"constant/g", "no bed slope", "gravity tilted by the slope"}, "blockParticles", "-func openChannel"},
