@@ -36,7 +36,7 @@ bool inside(double v, double lo, double hi)
 }
 }
 
-std::string RunTimeGuards::check(const ParticleSet& fluid, double rho0, const dvec& lower, const dvec& upper,
+GuardReport RunTimeGuards::check(const ParticleSet& fluid, double rho0, const dvec& lower, const dvec& upper,
                                  const bool periodic[3], int dimension) const
 {
     std::ostringstream os;
@@ -73,7 +73,7 @@ std::string RunTimeGuards::check(const ParticleSet& fluid, double rho0, const dv
     if (outside && fraction > maxOutside)
         msg += (msg.empty() ? "" : "\n") + std::to_string(outside) + " fluid particle(s) (" + std::to_string(100 * fraction)
              + " %) left the domain (guards maxOutside " + std::to_string(maxOutside) + ")";
-    return msg;
+    return GuardReport{msg, bad > 0};
 }
 
 std::string RunTimeGuards::checkDeltaT(double deltaT, double firstDeltaT) const

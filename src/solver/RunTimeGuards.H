@@ -19,6 +19,14 @@ namespace sphFoam
 class Dictionary;
 class CellGrid;
 
+//- What check() found: empty when the state is sound.
+struct GuardReport
+{
+    std::string what;            //!< what is wrong, with particle ids and positions
+    bool invalidState = false;   //!< a non-finite or out-of-band value (not only particles that left the domain)
+    bool empty() const { return what.empty(); }
+};
+
 struct RunTimeGuards
 {
     double densityBand = 0.3;
@@ -28,8 +36,7 @@ struct RunTimeGuards
 
     static RunTimeGuards read(const Dictionary& controlDict);
 
-    //- Empty when the state is sound; else what is wrong, with particle ids and positions.
-    std::string check(const ParticleSet& fluid, double rho0, const dvec& lower, const dvec& upper,
+    GuardReport check(const ParticleSet& fluid, double rho0, const dvec& lower, const dvec& upper,
                       const bool periodic[3], int dimension) const;
     std::string checkDeltaT(double deltaT, double firstDeltaT) const;
 };

@@ -126,7 +126,7 @@ io::TimeInfo TimeLoop::timeInfo(double t, long index) const
     return io::TimeInfo{t, index, time_.deltaT(), time_.deltaT0()};
 }
 
-void TimeLoop::trip(const std::string& what)
+void TimeLoop::trip(const std::string& what, bool blowingUp)
 {
     std::cout << "\nRun-time guard tripped at time " << time_.timeName() << ", step " << time_.timeIndex() << std::endl;
     writer_.wait();
@@ -134,16 +134,37 @@ void TimeLoop::trip(const std::string& what)
                   time_.writePrecision(), false, {});
     throw RunTimeGuardError("at time " + time_.timeName() + " (step " + std::to_string(time_.timeIndex()) + "): " + what
                             + "\nThe last good state (time " + time_.timeName(lastGoodTime_)
-                            + ") is kept as a time folder; restart from it with a smaller CFL or deltaT.");
+                            + ") is kept as a time folder; "
+                            + (blowingUp ? "restart from it with a smaller CFL or deltaT." + verletDiffusionHint()
+                                         : std::string("every density is in its band, so this is likelier a splash over"
+                                                       " the domain's box than a blow-up: a larger domain"
+                                                       " (blockParticlesDict), or controlDict guards { maxOutside"
+                                                       " ...; } for more leeway.")));
+}
+
+std::string TimeLoop::verletDiffusionHint() const
+{
+    // Leapfrog (rho^n+1 = rho^n-1 + 2 dt drho/dt^n) amplifies a diffusion
+    // term's odd-even mode every step; only Verlet's Euler steps reset it.
+    // Measured (doc/physics.md 2.7): the dam break with kernel wendlandC4,
+    // hdx 1.5, fourtakas 0.1 trips within 0.1 s at interval 40 and 20 and
+    // runs at 10; with the Gaussian at hdx 1 it runs at 40.
+    if (scene_.integrator != "verlet" || scene_.densityDiffusion == "none") return {};
+    return "\nWith integrator verlet and density diffusion (" + scene_.densityDiffusion
+           + "), the likelier cause is Verlet's leapfrog density update, which grows an odd-even mode of the"
+             " diffusion term between its Euler steps (verletEulerInterval, now "
+           + std::to_string(scene_.verletEulerInterval)
+           + "): a smaller verletEulerInterval (10) in system/sphSchemes, or integrator symplectic or tvdRK3,"
+             " avoids it.";
 }
 
 void TimeLoop::checkState()
 {
     const HostTimer timer{summary_.hostSeconds};
     backend_->download(current_);
-    const std::string problem = guards_.check(current_, scene_.rho0, scene_.lower, scene_.upper,
+    const GuardReport problem = guards_.check(current_, scene_.rho0, scene_.lower, scene_.upper,
                                               scene_.periodic.data(), scene_.dimension);
-    if (!problem.empty()) trip(problem);
+    if (!problem.empty()) trip(problem.what, problem.invalidState);
     lastGood_ = current_;
     lastGoodTime_ = time_.value();
     lastGoodIndex_ = time_.timeIndex();

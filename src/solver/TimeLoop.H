@@ -92,8 +92,11 @@ private:
     void checkState();
     //- checkState, then the time's files on the writer's thread.
     void write();
-    //- Writes the last good state and throws RunTimeGuardError.
-    [[noreturn]] void trip(const std::string& what);
+    //- Writes the last good state and throws RunTimeGuardError; blowingUp:
+    //  a value out of range, not only particles that left the domain.
+    [[noreturn]] void trip(const std::string& what, bool blowingUp = true);
+    //- trip()'s advice for Verlet with density diffusion (empty otherwise).
+    std::string verletDiffusionHint() const;
     //- The step's dt: controlDict's deltaT or the CFL limits (guarded).
     double chooseDeltaT(const StepLimits& limits);
     void report() const;

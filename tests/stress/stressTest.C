@@ -245,3 +245,53 @@ TEST(Stress, millionStepsTinyTank)
     EXPECT_LT(o.meanSpeed, 0.05);
     EXPECT_LT(o.maxSpeed, 0.5);
 }
+
+//- Verlet's leapfrog density update (rho^n+1 = rho^n-1 + 2 dt drho/dt^n)
+//  grows an odd-even mode of a density diffusion term between its Euler
+//  steps. The dam break with Wendland C4 at hdx 1.5 and fourtakas 0.1 trips
+//  the guards within 0.1 s at verletEulerInterval 40 (measured at 0.022 s, 20
+//  at 0.085 s), and the guard's message must then name the cause and the
+//  cure; at interval 10 (the cure it names) the same case runs its 0.3 s. The
+//  Gaussian at hdx 1, the tutorial's, runs at 40 (the tutorials' tests).
+TEST(Stress, verletWithDensityDiffusionNamesItsEulerInterval)
+{
+    for (const int interval : {40, 10})
+    {
+        test::CaseRunner c("damBreak/damBreak2D", "stress_verletDiffusion" + std::to_string(interval));
+        c.setEntry("system/sphSchemes", "kernel", "wendlandC4");
+        c.setEntry("system/sphSchemes", "hdx", "1.5");
+        c.replaceText("system/sphSchemes", "CFL ", "verletEulerInterval " + std::to_string(interval) + ";\nCFL ");
+        c.setEntry("system/controlDict", "endTime", "0.3");
+        c.setEntry("system/controlDict", "writeInterval", "0.3");
+        ASSERT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
+        const int exit = c.run("sphFoam");
+        const std::string log = c.logTail("sphFoam", 30);
+        if (interval == 40)
+        {
+            EXPECT_EQ(exit, 2) << log;
+            EXPECT_NE(log.find("integrator verlet and density diffusion (fourtakas)"), std::string::npos) << log;
+            EXPECT_NE(log.find("verletEulerInterval, now 40"), std::string::npos) << log;
+        }
+        else
+            EXPECT_EQ(exit, 0) << log;
+    }
+}
+
+//- The converse: a trip that is not a blow-up gets no such hint, but the
+//  splash's own. The
+//  tutorial's dam break (Gaussian, Verlet, fourtakas) run on to 1.5 s throws
+//  its splash over the box's top at ~1.4 s (measured: 12 particles, 1.02 %,
+//  at 1.41 s), which trips maxOutside 0.01 with every density in its band.
+TEST(Stress, aSplashThatLeavesTheDomainIsNotBlamedOnVerlet)
+{
+    test::CaseRunner c("damBreak/damBreak2D", "stress_splash");
+    c.setEntry("system/controlDict", "endTime", "1.5");
+    c.setEntry("system/controlDict", "writeInterval", "1.5");
+    ASSERT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
+    ASSERT_EQ(c.run("sphFoam"), 2) << c.logTail("sphFoam");
+    const std::string log = c.logTail("sphFoam", 30);
+    EXPECT_NE(log.find("left the domain"), std::string::npos) << log;
+    EXPECT_EQ(log.find("with invalid state"), std::string::npos) << log;
+    EXPECT_EQ(log.find("verletEulerInterval"), std::string::npos) << log;
+    EXPECT_NE(log.find("splash over the domain's box"), std::string::npos) << log;
+}
