@@ -149,6 +149,14 @@ void SceneParameters::readSchemes(const Dictionary& s)
     }
     else if (s.found("densityDiffusion"))
         densityDiffusion = s.getWord("densityDiffusion", densityDiffusions());
+
+    // Verlet's default Euler interval: 40 (DualSPHysics' VerletSteps), but 10
+    // with a Wendland kernel and density diffusion, whose leapfrog odd-even
+    // mode grows too fast for 40: the dam break trips its density guard
+    // within 0.08 s at 40 for every hdx from 1 to 2, and runs at 10; the
+    // Gaussian runs at 40 (doc/physics.md 2.7).
+    if (!s.found("verletEulerInterval") && densityDiffusion != "none" && kernel.rfind("wendland", 0) == 0)
+        verletEulerInterval = 10;
 }
 
 void SceneParameters::readBoundaries(const Dictionary& b, const std::vector<std::string>& names)

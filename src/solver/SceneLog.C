@@ -19,7 +19,9 @@ void printScene(const SceneParameters& s, const Backend& b, const Integrator& in
               << " m (hdx " << s.hdx << ")\n"
               << "    fluid particles " << nFluid << ", boundary particles " << nBoundary << "\n"
               << "    kernel " << s.kernel << " (support " << s.support() << " m), integrator " << integ.name()
-              << " (" << integ.evaluationsPerStep() << " force evaluations a step), CFL " << s.CFL << "\n"
+              << " (" << integ.evaluationsPerStep() << " force evaluations a step"
+              << (s.integrator == "verlet" ? ", an Euler step every " + std::to_string(s.verletEulerInterval) : std::string())
+              << "), CFL " << s.CFL << "\n"
               << "    viscosity " << s.viscosity << " ";
     s.describeViscosity(std::cout);
     std::cout << ", density diffusion " << s.densityDiffusion;

@@ -251,16 +251,18 @@ TEST(Stress, millionStepsTinyTank)
 //  steps. The dam break with Wendland C4 at hdx 1.5 and fourtakas 0.1 trips
 //  the guards within 0.1 s at verletEulerInterval 40 (measured at 0.022 s, 20
 //  at 0.085 s), and the guard's message must then name the cause and the
-//  cure; at interval 10 (the cure it names) the same case runs its 0.3 s. The
-//  Gaussian at hdx 1, the tutorial's, runs at 40 (the tutorials' tests).
+//  cure; at interval 10, the cure it names and the default with a Wendland
+//  kernel and diffusion, the same case runs its 0.3 s (the scene's log says
+//  so). The Gaussian at hdx 1, the tutorial's, runs at 40 (the tutorials' tests).
 TEST(Stress, verletWithDensityDiffusionNamesItsEulerInterval)
 {
-    for (const int interval : {40, 10})
+    for (const int interval : {40, 10, 0})   // 0: not given, the default
     {
         test::CaseRunner c("damBreak/damBreak2D", "stress_verletDiffusion" + std::to_string(interval));
         c.setEntry("system/sphSchemes", "kernel", "wendlandC4");
         c.setEntry("system/sphSchemes", "hdx", "1.5");
-        c.replaceText("system/sphSchemes", "CFL ", "verletEulerInterval " + std::to_string(interval) + ";\nCFL ");
+        if (interval > 0)
+            c.replaceText("system/sphSchemes", "CFL ", "verletEulerInterval " + std::to_string(interval) + ";\nCFL ");
         c.setEntry("system/controlDict", "endTime", "0.3");
         c.setEntry("system/controlDict", "writeInterval", "0.3");
         ASSERT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
@@ -271,9 +273,10 @@ TEST(Stress, verletWithDensityDiffusionNamesItsEulerInterval)
             EXPECT_EQ(exit, 2) << log;
             EXPECT_NE(log.find("integrator verlet and density diffusion (fourtakas)"), std::string::npos) << log;
             EXPECT_NE(log.find("verletEulerInterval, now 40"), std::string::npos) << log;
+            continue;
         }
-        else
-            EXPECT_EQ(exit, 0) << log;
+        EXPECT_EQ(exit, 0) << log;
+        EXPECT_NE(c.log("sphFoam").find("an Euler step every 10"), std::string::npos) << c.logTail("sphFoam", 60);
     }
 }
 
