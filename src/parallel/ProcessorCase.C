@@ -5,6 +5,7 @@
 #include "dictionary/Dictionary.H"
 #include "error/error.H"
 #include "timeFolders/TimeFolderReader.H"
+#include "util/AtomicFile.H"
 
 #include <algorithm>
 #include <cctype>
@@ -130,5 +131,26 @@ void copyFolder(const fs::path& from, const fs::path& to)
     std::error_code ec;
     fs::copy(from, to, fs::copy_options::recursive | fs::copy_options::copy_symlinks, ec);
     if (ec) throw FatalError("cannot copy " + from.string() + " to " + to.string() + ": " + ec.message());
+}
+
+std::vector<std::string> refreshProcessorDictionaries(const fs::path& caseDir, const fs::path& processorDir)
+{
+    std::vector<fs::path> files;
+    std::error_code ec;
+    if (fs::is_directory(caseDir / "system", ec))
+        for (const auto& e : fs::directory_iterator(caseDir / "system", ec))
+            if (e.is_regular_file(ec)) files.push_back(fs::path("system") / e.path().filename());
+    for (const char* name : {"boundaryProperties", "transportProperties", "g"})
+        if (fs::is_regular_file(caseDir / "constant" / name, ec)) files.push_back(fs::path("constant") / name);
+    std::sort(files.begin(), files.end());
+    std::vector<std::string> replaced;
+    for (const fs::path& f : files)
+    {
+        const std::string text = io::readFile(caseDir / f);
+        if (fs::is_regular_file(processorDir / f, ec) && io::readFile(processorDir / f) == text) continue;
+        io::writeFileAtomic(processorDir / f, text);
+        replaced.push_back(f.generic_string());
+    }
+    return replaced;
 }
 } // namespace sphFoam

@@ -1,5 +1,7 @@
 // The data side of a decomposed case, shared by decomposePar and reconstructPar:
 //   <case>/processorN/system, constant       copies: each processor is a case of its own
+//                                            (sphFoam -parallel refreshes the dictionaries
+//                                            from the case: refreshProcessorDictionaries)
 //   <case>/processorN/constant/decomposition the Decomposition (the same for every N)
 //   <case>/processorN/<time>/lagrangian      fluid: N's particles; boundary: all of it
 // Both utilities copy data: they work on the clouds' field sets (every field,
@@ -50,4 +52,14 @@ void appendRows(io::FieldSet& a, const io::FieldSet& b, const std::string& where
 
 //- Copy a folder recursively (system/, constant/); FatalError naming it on failure.
 void copyFolder(const std::filesystem::path& from, const std::filesystem::path& to);
+
+//- The dictionaries a user edits after decomposePar, from the case into one
+//  processor folder where they differ: every file of system/ (controlDict's
+//  endTime, sphSchemes) and constant/'s boundaryProperties,
+//  transportProperties and g. As in OpenFOAM, where a parallel run reads
+//  them from the case: otherwise an edit made after decomposing is silently
+//  ignored. constant/domain and decomposition stay the processor's (they
+//  belong to its particles). Returns the files replaced, relative to the case.
+std::vector<std::string> refreshProcessorDictionaries(const std::filesystem::path& caseDir,
+                                                      const std::filesystem::path& processorDir);
 } // namespace sphFoam

@@ -106,3 +106,29 @@ TEST(ParallelRun, damBreakRebalancesAndEqualsSerial)
     const auto at = log.find("Parallel: rebalanced at step");
     if (at != std::string::npos) std::cout << "[ figures ] " << log.substr(at, log.find('\n', at) - at) << std::endl;
 }
+
+// A dictionary edited after decomposePar is the one the parallel run takes (as
+// in OpenFOAM, which reads them from the case): the processor folders' copies
+// of system/ and constant/'s dictionaries are refreshed from the case, and
+// the log says which. Before, the run read processor0/system/controlDict and
+// stopped at the endTime of the day it was decomposed.
+TEST(ParallelRun, anEndTimeEditedAfterDecomposeParIsTheOneRun)
+{
+    test::CaseRunner c("damBreak/damBreak2D", "parallelEditAfterDecompose");
+    c.setEntry("system/controlDict", "endTime", "0.02");
+    c.setEntry("system/controlDict", "writeInterval", "0.02");
+    c.setEntry("system/sphSchemes", "integrator", "tvdRK3");
+    ASSERT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
+    ASSERT_EQ(c.run("decomposePar"), 0) << c.logTail("decomposePar");
+    c.setEntry("system/controlDict", "endTime", "0.04");
+    ASSERT_EQ(c.runParallel("sphFoam", 2), 0) << c.logTail("sphFoam-parallel", 40);
+    const std::string log = c.log("sphFoam-parallel");
+    EXPECT_NE(log.find("changed in the case since decomposePar, taken from it: system/controlDict"), std::string::npos)
+        << log;
+    for (const char* p : {"processor0", "processor1"})
+    {
+        EXPECT_TRUE(std::filesystem::is_directory(c.dir() / p / "0.04")) << p << ": no time 0.04";
+        EXPECT_EQ(test::CaseRunner::readFile(c.dir() / p / "system/controlDict"),
+                  test::CaseRunner::readFile(c.dir() / "system/controlDict")) << p;
+    }
+}

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <memory>
 
 namespace sphFoam
 {
@@ -79,19 +80,22 @@ std::string resolveBackend(const std::string& requested, const SceneParameters& 
 
 BackendFactory selectBackend(const std::string& requested)
 {
-    return [requested](const SceneParameters& scene, const ParticleSet& fluid, const ParticleSet& boundary)
+    // A parallel run builds its rank's back end anew at every rebalance: the
+    // choice is said once (and again only if it changes).
+    auto said = std::make_shared<std::string>();
+    return [requested, said](const SceneParameters& scene, const ParticleSet& fluid, const ParticleSet& boundary)
         -> std::unique_ptr<Backend>
     {
         const std::string asked = requested.empty() ? scene.backend : requested;
         std::string note;
         const std::string chosen = resolveBackend(asked, scene, &note);
-        if (!note.empty()) std::cout << note << std::endl;
 #if defined(SPHFOAM_HAVE_CUDA)
-        if (chosen == "cuda")
-        {
-            if (asked == "cuda") std::cout << "backend cuda: CUDA device " << cudaDeviceName() << std::endl;
-            return makeCudaBackend(scene, fluid, boundary);
-        }
+        if (chosen == "cuda" && asked == "cuda") note = "backend cuda: CUDA device " + cudaDeviceName();
+#endif
+        if (!note.empty() && note != *said) std::cout << note << std::endl;
+        *said = note;
+#if defined(SPHFOAM_HAVE_CUDA)
+        if (chosen == "cuda") return makeCudaBackend(scene, fluid, boundary);
 #endif
         return makeCpuBackend(scene, fluid, boundary);
     };

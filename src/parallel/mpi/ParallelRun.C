@@ -3,6 +3,7 @@
 #include "Mpi.H"
 #include "ParallelBackend.H"
 #include "ParallelPvd.H"
+#include "ProcessorCase.H"
 
 #include "BackendSelection.H"
 #include "argList/ArgList.H"
@@ -27,6 +28,15 @@ int runParallel(const ArgList& args)
         throw FatalError("sphFoam -parallel: " + caseDir.string() + " is decomposed into "
                          + std::to_string(decomposition.numberOfSubdomains) + " subdomains, run on " + std::to_string(size)
                          + " ranks: use mpirun -np " + std::to_string(decomposition.numberOfSubdomains));
+    // The case's dictionaries, as they are now (edited since decomposePar,
+    // say): each rank into its own folder, before anything reads them.
+    const std::vector<std::string> refreshed = refreshProcessorDictionaries(caseDir, procDir);
+    if (rank == 0 && !refreshed.empty())
+    {
+        std::cout << "sphFoam -parallel: changed in the case since decomposePar, taken from it:";
+        for (const auto& f : refreshed) std::cout << " " << f;
+        std::cout << std::endl;
+    }
     // One GPU a rank (round robin over the node's devices) when the back end
     // is cuda; the ghosts' exchange is host-staged (download, all-gather, upload).
     const std::string device = bindRankToDevice(mpi::localRank());
