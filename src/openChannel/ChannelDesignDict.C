@@ -141,15 +141,21 @@ ChannelDesign designFromDictionary(const Dictionary& dict, const std::filesystem
         dict.fatal(e.keyword(), e.reason());
     }
     // A periodic axis holds at least 3 cells of the interaction radius (CellGrid):
-    // 3 kernel supports of 3 h. A given length below that (a deeper design than
-    // the one it was chosen for) is refused here, not by sphFoam.
+    // 3 kernel supports of 3 h, and more than exactly 3 (a period of exactly
+    // 3 radii may round below them). A given length below that (a deeper
+    // design than the one it was chosen for) is refused here, not by sphFoam,
+    // with the least whole number of columns that does.
     const double minLength = 3 * 3 * in.run.hdx * d.dx;
     if (d.run.length < minLength * (1 + 1e-9))
+    {
+        const long leastColumns = long(std::floor(minLength * (1 + 1e-9) / d.dx)) + 1;
         dict.fatal(dict.found("length") ? "length" : dict.found("lengthOverH") ? "lengthOverH" : "q",
-                   "gives a periodic length of " + formatScalar(d.run.length) + " m, shorter than the "
-                   + formatScalar(minLength) + " m (3 kernel supports of 3 h, h = " + formatScalar(in.run.hdx * d.dx)
-                   + " m) a periodic channel needs at this design's dx: give a longer length, or lengthOverH (in depths H, "
-                   "default 10)");
+                   "gives a periodic length of " + std::to_string(d.run.nx) + " columns of dx (" + formatScalar(d.run.length)
+                   + " m), not more than the " + formatScalar(minLength) + " m of 3 kernel supports of 3 h (h = "
+                   + formatScalar(in.run.hdx * d.dx) + " m) a periodic channel needs at this design's dx: at least "
+                   + std::to_string(leastColumns) + " columns, length " + formatScalar(double(leastColumns) * d.dx)
+                   + " or lengthOverH " + formatScalar(double(leastColumns) * d.dx / d.H) + " (in depths H, default 10)");
+    }
     const auto& known = designDictKeywords();
     for (const std::string& k : dict.toc())
     {
@@ -411,12 +417,12 @@ void writeDiscretisation(const DesignLines& o, const ChannelDesign& d)
     {
         // A 2-D design run as a 3-D slab periodic across y (no side walls: the
         // 3-D path's own error, without the walls' share of the shear): H wide
-        // in whole dx, and at least the 3 kernel supports a periodic axis needs.
+        // in whole dx, and more than the 3 kernel supports a periodic axis needs.
         long columns = std::max(std::lround(d.H / d.dx), long(std::ceil(3 * support / d.dx - 1e-9)));
-        // At exactly 3 supports (9 dx when h = dx) period / 3 must not round
-        // below the radius, or sphFoam's cell grid refuses the period: its
-        // own test, a column more where it would fail.
-        while (double(columns) * d.dx / 3 < support) ++columns;
+        // More than exactly 3 supports (9 dx when h = dx), as along x below:
+        // a period of exactly 3 radii may round below them, and sphFoam's cell
+        // grid would refuse it.
+        while (double(columns) * d.dx < 3 * support * (1 + 1e-9)) ++columns;
         o.num("slabWidth", double(columns) * d.dx,
               "3-D slab periodic across y: width, " + std::to_string(columns) + " columns (m)");
         return;

@@ -205,7 +205,11 @@ std::vector<BadInput> catalogue()
         {"designPeriodTooShort", channel, "channelDesign", [](const CaseRunner& c) {
              c.setEntry("system/channelDesignDict", "q", "40");
              replace(c, "system/channelDesignDict", "lengthOverH     3.5;", "length 2;");
-         }, {"channelDesignDict:", "keyword 'length'", "periodic length of", "shorter than", "lengthOverH"}},
+         }, {"channelDesignDict:", "keyword 'length'", "periodic length of", "not more than", "at least", "lengthOverH"}},
+        // Exactly 3 supports (9 columns at hdx 1) is refused too: that period may round below 3 cells.
+        {"designPeriodOfExactlyThreeSupports", channel, "channelDesign", [](const CaseRunner& c) {
+             c.setEntry("system/channelDesignDict", "lengthOverH", "0.9");
+         }, {"channelDesignDict:", "keyword 'lengthOverH'", "9 columns of dx", "at least 10 columns"}},
         {"designTwoLengths", channel, "channelDesign", [](const CaseRunner& c) { append(c, "system/channelDesignDict", "length 2;\n"); },
          {"channelDesignDict:", "keyword 'lengthOverH'", "both given"}},
         // 3-D sections: a rectangle needs its width, a trapezoid a non-negative side slope, a section a known name.

@@ -91,7 +91,7 @@ channel
 )";
 } // namespace
 
-//- A 2-D design's slabWidth: whole columns of dx, at least the 3 supports of
+//- A 2-D design's slabWidth: whole columns of dx, more than the 3 supports of
 //  3 h a periodic axis needs, and the slab holds nx x columns x nz particles
 //  with a bed and nothing else; shallow and deep designs alike.
 TEST(SlabFromDesign, wholeColumnsAtLeastThreeSupportsAndTheDesignsLayers)
@@ -104,7 +104,7 @@ TEST(SlabFromDesign, wholeColumnsAtLeastThreeSupportsAndTheDesignsLayers)
         const Dictionary design = Dictionary::parse(text, "channelDesign");
         const double width = design.get<double>("slabWidth"), columns = width / d.dx;
         EXPECT_NEAR(columns, std::round(columns), 1e-9) << "q " << q;
-        EXPECT_GE(columns, 9 - 1e-9) << "q " << q;   // hdx 1: 3 supports of 3 h
+        EXPECT_GE(columns, 10 - 1e-9) << "q " << q;   // hdx 1: more than 3 supports of 3 h (9 dx)
         EXPECT_GE(width, d.H - d.dx / 2) << "q " << q;
 
         ChannelCase c("slab-q" + formatScalar(q));
@@ -117,12 +117,13 @@ TEST(SlabFromDesign, wholeColumnsAtLeastThreeSupportsAndTheDesignsLayers)
 
 //- The slab's period across y is one sphFoam's cell grid takes: at 8 layers
 //  (Da 0.125, the 3-D calibration's criterion) H in whole dx is 8 columns,
-//  fewer than the 3 supports of 3 h, so the width is 9 dx = exactly 3
-//  supports, and period / 3 must not round below the interaction radius. It
-//  did, two ways: the design's 9 dx for some dx, and constant/domain's dx
-//  and corners written to 12 digits (dx rounded up, the period down). The
-//  slab goes through blockParticles and its constant/domain, read back as
-//  sphFoam reads it; several dx, since the rounding depends on dx's last bits.
+//  fewer than the 3 supports of 3 h, and the period must hold 3 cells of the
+//  interaction radius after its round trip through constant/domain. It did
+//  not, two ways: the design's 9 dx (exactly 3 supports, now 10 dx) and
+//  constant/domain's dx and corners written to 12 digits (dx rounded up, the
+//  period down; now 17). The slab goes through blockParticles and its
+//  constant/domain, read back as sphFoam reads it; several depths, since the
+//  rounding depends on dx's last bits (6 of these 7 failed).
 TEST(SlabFromDesign, itsPeriodAcrossYHoldsThreeCellsOfTheInteractionRadius)
 {
     for (double q : {0.5, 1.0, 2.0, 3.3, 6.666667, 13.0, 40.0})
