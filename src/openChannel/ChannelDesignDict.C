@@ -418,10 +418,10 @@ void writeDiscretisation(const DesignLines& o, const ChannelDesign& d)
         // A 2-D design run as a 3-D slab periodic across y (no side walls: the
         // 3-D path's own error, without the walls' share of the shear): H wide
         // in whole dx, and more than the 3 kernel supports a periodic axis needs.
-        long columns = std::max(std::lround(d.H / d.dx), long(std::ceil(3 * support / d.dx - 1e-9)));
-        // More than exactly 3 supports (9 dx when h = dx), as along x below:
+        // More than exactly 3 supports (9 dx when h = dx), as along x above:
         // a period of exactly 3 radii may round below them, and sphFoam's cell
         // grid would refuse it.
+        long columns = std::lround(d.H / d.dx);
         while (double(columns) * d.dx < 3 * support * (1 + 1e-9)) ++columns;
         o.num("slabWidth", double(columns) * d.dx,
               "3-D slab periodic across y: width, " + std::to_string(columns) + " columns (m)");

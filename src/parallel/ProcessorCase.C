@@ -133,7 +133,7 @@ void copyFolder(const fs::path& from, const fs::path& to)
     if (ec) throw FatalError("cannot copy " + from.string() + " to " + to.string() + ": " + ec.message());
 }
 
-std::vector<std::string> refreshProcessorDictionaries(const fs::path& caseDir, const fs::path& processorDir)
+std::vector<std::string> refreshProcessorDictionaries(const fs::path& caseDir, const fs::path& processorDir, bool write)
 {
     std::vector<fs::path> files;
     std::error_code ec;
@@ -148,7 +148,7 @@ std::vector<std::string> refreshProcessorDictionaries(const fs::path& caseDir, c
     {
         const std::string text = io::readFile(caseDir / f);
         if (fs::is_regular_file(processorDir / f, ec) && io::readFile(processorDir / f) == text) continue;
-        io::writeFileAtomic(processorDir / f, text);
+        if (write) io::writeFileAtomic(processorDir / f, text);
         replaced.push_back(f.generic_string());
     }
     return replaced;

@@ -59,7 +59,8 @@ void copyFolder(const std::filesystem::path& from, const std::filesystem::path& 
 //  transportProperties and g. As in OpenFOAM, where a parallel run reads
 //  them from the case: otherwise an edit made after decomposing is silently
 //  ignored. constant/domain and decomposition stay the processor's (they
-//  belong to its particles). Returns the files replaced, relative to the case.
+//  belong to its particles). Returns the files that differ, relative to the
+//  case; write false (a dry run) leaves them as they are.
 std::vector<std::string> refreshProcessorDictionaries(const std::filesystem::path& caseDir,
-                                                      const std::filesystem::path& processorDir);
+                                                      const std::filesystem::path& processorDir, bool write = true);
 } // namespace sphFoam

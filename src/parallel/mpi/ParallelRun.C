@@ -30,10 +30,11 @@ int runParallel(const ArgList& args)
                          + " ranks: use mpirun -np " + std::to_string(decomposition.numberOfSubdomains));
     // The case's dictionaries, as they are now (edited since decomposePar,
     // say): each rank into its own folder, before anything reads them.
-    const std::vector<std::string> refreshed = refreshProcessorDictionaries(caseDir, procDir);
+    const std::vector<std::string> refreshed = refreshProcessorDictionaries(caseDir, procDir, !args.dryRun());
     if (rank == 0 && !refreshed.empty())
     {
-        std::cout << "sphFoam -parallel: changed in the case since decomposePar, taken from it:";
+        std::cout << "sphFoam -parallel: changed in the case since decomposePar, "
+                  << (args.dryRun() ? "a run (not this dry run) takes them from it:" : "taken from it:");
         for (const auto& f : refreshed) std::cout << " " << f;
         std::cout << std::endl;
     }
