@@ -12,6 +12,14 @@ Wall Wall::read(const std::string& name, const Dictionary& d, int dimension)
     w.name = name;
     w.dict = &d;
     w.patch = d.getOrDefault<std::string>("patch", name);
+    // A wall of the other dimension's kind says so (a 2-D case turned 3-D
+    // keeps its lines, and the bare list of valid names did not say why).
+    const std::string wrongKind = dimension == 2 ? "rectangle" : "line";
+    if (d.found("type") && d.get<std::string>("type") == wrongKind)
+        d.fatal("type", std::string("is '") + wrongKind + "', a wall of " + (dimension == 2 ? "3-D" : "2-D")
+                            + " cases; with dimension " + std::to_string(dimension) + " a wall is "
+                            + (dimension == 2 ? "a line: points ((x 0 z) (x 0 z) ...)"
+                                              : "a rectangle: origin (x y z); edge1 (dx dy dz); edge2 (dx dy dz)"));
     w.type = d.getWord("type", dimension == 2 ? std::vector<std::string>{"line"} : std::vector<std::string>{"rectangle"});
     if (w.type == "line")
     {
