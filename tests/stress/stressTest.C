@@ -281,10 +281,10 @@ TEST(Stress, verletWithDensityDiffusionNamesItsEulerInterval)
 }
 
 //- The converse: a trip that is not a blow-up gets no such hint, but the
-//  splash's own. The
-//  tutorial's dam break (Gaussian, Verlet, fourtakas) run on to 1.5 s throws
-//  its splash over the box's top at ~1.4 s (measured: 12 particles, 1.02 %,
-//  at 1.41 s), which trips maxOutside 0.01 with every density in its band.
+//  splash's own. The tutorial's dam break (Gaussian, Verlet, fourtakas) run
+//  on to 1.5 s throws its splash over the box's top at ~1.4 s (measured: 12
+//  particles, 1.02 %, at 1.41 s), which trips maxOutside 0.01 with every
+//  density in its band.
 TEST(Stress, aSplashThatLeavesTheDomainIsNotBlamedOnVerlet)
 {
     test::CaseRunner c("damBreak/damBreak2D", "stress_splash");
