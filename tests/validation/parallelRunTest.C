@@ -111,7 +111,8 @@ TEST(ParallelRun, damBreakRebalancesAndEqualsSerial)
 // in OpenFOAM, which reads them from the case): the processor folders' copies
 // of system/ and constant/'s dictionaries are refreshed from the case, and
 // the log says which. Before, the run read processor0/system/controlDict and
-// stopped at the endTime of the day it was decomposed.
+// stopped at the endTime of the day it was decomposed. Its VTK series, too,
+// begins at the decomposed time.
 TEST(ParallelRun, anEndTimeEditedAfterDecomposeParIsTheOneRun)
 {
     test::CaseRunner c("damBreak/damBreak2D", "parallelEditAfterDecompose");
@@ -131,4 +132,11 @@ TEST(ParallelRun, anEndTimeEditedAfterDecomposeParIsTheOneRun)
         EXPECT_EQ(test::CaseRunner::readFile(c.dir() / p / "system/controlDict"),
                   test::CaseRunner::readFile(c.dir() / "system/controlDict")) << p;
     }
+    // ParaView's series over the processors starts at the decomposed time
+    // (decomposePar writes each processor's VTK of it, as blockParticles
+    // writes time 0), then every write of the run.
+    const std::string pvd = test::CaseRunner::readFile(c.dir() / "VTK" / (c.dir().filename().string() + ".pvd"));
+    for (const char* entry : {"timestep=\"0\" group=\"\" part=\"0\"", "timestep=\"0\" group=\"\" part=\"1\"",
+                              "timestep=\"0.04\" group=\"\" part=\"1\""})
+        EXPECT_NE(pvd.find(entry), std::string::npos) << entry << " in\n" << pvd;
 }

@@ -17,6 +17,7 @@
 #include "case/SceneParameters.H"
 #include "timeFolders/TimeFolderReader.H"
 #include "util/AtomicFile.H"
+#include "vtk/VtkSeriesWriter.H"
 
 #include <algorithm>
 #include <iomanip>
@@ -113,6 +114,10 @@ void writeTime(const fs::path& caseDir, const io::TimeDir& time, const std::vect
     {
         const io::CloudMap clouds{{"fluid", selectRows(fluid, rows[p])}, {"boundary", boundary}};
         io::writeTimeFolder(tmp[p], name, info, clouds, format.format, format.precision);
+        // Its VTK too, as blockParticles writes time 0 of a serial case: the
+        // parallel run's series (VTK/<case>.pvd over the processors) then
+        // starts at the decomposed time, not at the first write after it.
+        io::VtkSeriesWriter(tmp[p], info.value, processorDirName(int(p))).write(info.value, info.index, clouds);
         std::cout << " " << rows[p].size();
     }
     std::cout << " fluid particles, " << boundary.size() << " boundary particles on each" << std::endl;
