@@ -174,6 +174,29 @@ TEST(VtkSeries, RestartKeepsEarlierEntries)
     }
 }
 
+// A serial run that continues a parallel run's series (reconstructPar, then
+// sphFoam): the processors' parts of the earlier times stay theirs. Before,
+// every entry was written back as part 0, and ParaView showed one processor's
+// half of the flow at those times.
+TEST(VtkSeries, aSerialRunContinuingAParallelSeriesKeepsItsParts)
+{
+    ioTest::ScratchDir dir;
+    fs::create_directories(dir.path() / "VTK");
+    writePvd(dir.path() / "VTK/c.pvd", {{0.0, "../processor0/VTK/p0_0.vtp", 0}, {0.0, "../processor1/VTK/p1_0.vtp", 1},
+                                        {0.1, "../processor0/VTK/p0_1.vtp", 0}, {0.1, "../processor1/VTK/p1_1.vtp", 1}});
+    VtkSeriesWriter w(dir.path(), 0.1, "c");
+    w.write(0.2, 2, {{"fluid", cloud(10, 0.2)}});
+    const auto e = readPvd(dir.path() / "VTK/c.pvd");
+    ASSERT_EQ(e.size(), 5u);
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(e[std::size_t(k)].part, k % 2) << e[std::size_t(k)].file;
+    EXPECT_EQ(e[4].part, 0);
+    EXPECT_EQ(e[4].file, "c_2.vtp");
+    EXPECT_NE(ioTest::slurp(dir.path() / "VTK/c.pvd").find("part=\"1\" file=\"../processor1/VTK/p1_1.vtp\""),
+              std::string::npos);
+    EXPECT_THROW(parsePvd("<VTKFile type=\"Collection\"><Collection><DataSet timestep=\"0\" part=\"x\" file=\"a\"/>"
+                          "</Collection></VTKFile>", "bad.pvd"), FatalIOError);
+}
+
 TEST(Pvd, TextRoundTripAndErrors)
 {
     ioTest::ScratchDir dir;

@@ -94,8 +94,8 @@ std::string pvdText(const std::vector<PvdEntry>& entries)
                     "  <Collection>\n";
     for (const PvdEntry& e : entries)
     {
-        s += "    <DataSet timestep=\"" + formatShortest(e.time) + "\" group=\"\" part=\"0\" file=\""
-           + xmlEscape(e.file) + "\"/>\n";
+        s += "    <DataSet timestep=\"" + formatShortest(e.time) + "\" group=\"\" part=\"" + std::to_string(e.part)
+           + "\" file=\"" + xmlEscape(e.file) + "\"/>\n";
     }
     s += "  </Collection>\n</VTKFile>\n";
     return s;
@@ -155,6 +155,13 @@ std::vector<PvdEntry> parsePvd(const std::string& text, const std::string& fileN
             fail(pos, "<DataSet> timestep expects a number, got '" + t->second + "'");
         }
         entry.file = f->second;
+        if (const auto p = a.find("part"); p != a.end())
+        {
+            const long part = std::strtol(p->second.c_str(), &end, 10);
+            if (p->second.empty() || end != p->second.c_str() + p->second.size() || part < 0)
+                fail(pos, "<DataSet> part expects a non-negative integer, got '" + p->second + "'");
+            entry.part = int(part);
+        }
         entries.push_back(entry);
         pos = e;
     }

@@ -22,6 +22,9 @@ struct PvdEntry
 {
     double time = 0;
     std::string file;  //!< relative to the .pvd's folder
+    //! Its part of the time's data: 0 for a serial series, the processor in
+    //! a parallel run's (kept when a serial run continues the series).
+    int part = 0;
 };
 
 //- The collection file's text (timesteps written exactly, shortest form).
