@@ -4,6 +4,7 @@
 #include "OpenBoundaryBackend.H"
 #include "SceneLog.H"
 #include "SoundSpeedCheck.H"
+#include "StartStateCheck.H"
 
 #include "case/ParticleFields.H"
 #include "error/RunTimeGuardError.H"
@@ -65,6 +66,7 @@ TimeLoop::TimeLoop(const ArgList& args, const BackendFactory& factory, const Run
     boundary_ = readParticles(caseDir, startName_, "boundary");
     checkPatchIds(boundary_, scene_, caseDir / startName_);
     if (fluid.empty()) throw FatalError((caseDir / startName_).string() + ": no fluid particles");
+    checkParticleMasses(fluid, scene_, caseDir / startName_);
 
     integrator_ = Integrator::New(scene_.integrator, scene_.verletEulerInterval);
     backend_ = scene_.openBoundaries()

@@ -221,6 +221,19 @@ std::vector<BadInput> catalogue()
              replace(c, "system/channelDesignDict", "q               2;", "");
              append(c, "system/channelDesignDict", "section rectangular;\nwidth 2;\n");
          }, {"channelDesignDict:", "keyword 'Q'", "or 'q'", "required for section rectangular"}},
+        // Regenerated with another dx after a later time was written: startFrom
+        // latestTime would take that time's old particles with the new dx.
+        {"regeneratedAfterALaterTime", damBreak, "sphFoam", [](const CaseRunner& c) {
+             c.setEntry("system/controlDict", "endTime", "0.01");
+             c.setEntry("system/controlDict", "writeInterval", "0.01");
+             ASSERT_EQ(c.run("sphFoam"), 0) << c.logTail("sphFoam");
+             c.setEntry("system/blockParticlesDict", "dx", "0.03");
+             c.setEntry("system/blockParticlesDict", "dxc", "0.012");
+             replace(c, "system/blockParticlesDict", "(0.02 0 0.02)", "(0.015 0 0.015)");
+             ASSERT_EQ(c.run("blockParticles"), 0) << c.logTail("blockParticles");
+             c.setEntry("system/controlDict", "endTime", "0.02");
+         }, {"0.01/lagrangian/fluid:", "has mass 1.6 kg", "dx 0.03 m", "spacing of 0.04 m", "startFrom startTime"},
+         "blockParticles"},
         // A 2-D case turned 3-D keeps its line walls: the message says what a 3-D wall is.
         {"lineWallIn3D", damBreak, "blockParticles", [](const CaseRunner& c) { c.setEntry("system/blockParticlesDict", "dimension", "3"); },
          {"blockParticlesDict:", "keyword 'type'", "a wall of 2-D cases", "with dimension 3 a wall is a rectangle"}},

@@ -8,6 +8,7 @@
 #include "log/Banner.H"
 #include "case/ParticleFields.H"
 #include "timeFolders/TimeFolderWriter.H"
+#include "timeFolders/TimeName.H"
 #include "util/AtomicFile.H"
 #include "vtk/VtkSeriesWriter.H"
 
@@ -53,6 +54,15 @@ int main(int argc, char** argv)
             io::writeFileAtomic(caseDir / "constant" / "domain", c.domainDictText());
             io::VtkSeriesWriter(caseDir, 0).write(0, 0, clouds);
             std::cout << "Wrote 0/lagrangian, constant/domain and VTK/" << args.caseName() << ".pvd" << std::endl;
+            // Later times of an earlier run stay (as blockMesh leaves them), but
+            // startFrom latestTime would start from them, not from this 0.
+            std::string later;
+            for (const io::TimeDir& t : io::listTimeFolders(caseDir))
+                if (t.value > 0) later += " " + t.name;
+            if (!later.empty())
+                std::cout << "note: time folder(s)" << later << " of an earlier run remain; sphFoam with startFrom "
+                             "latestTime starts from the last of them (and refuses particles made with another "
+                             "dx): remove them, or set startFrom startTime, to start from this 0" << std::endl;
             return 0;
         });
 }
