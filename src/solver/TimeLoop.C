@@ -14,6 +14,7 @@
 #include "log/Banner.H"
 #include "timeFolders/TimeFolderReader.H"
 
+#include <algorithm>
 #include <csignal>
 #include <cmath>
 #include <iomanip>
@@ -154,12 +155,12 @@ std::string TimeLoop::verletDiffusionHint() const
     // hdx 1.5, fourtakas 0.1 trips within 0.1 s at interval 40 and 20 and
     // runs at 10; with the Gaussian at hdx 1 it runs at 40.
     if (scene_.integrator != "verlet" || scene_.densityDiffusion == "none") return {};
+    const int now = scene_.verletEulerInterval, smaller = now > 10 ? 10 : std::max(1, now / 2);
     return "\nWith integrator verlet and density diffusion (" + scene_.densityDiffusion
            + "), the likelier cause is Verlet's leapfrog density update, which grows an odd-even mode of the"
              " diffusion term between its Euler steps (verletEulerInterval, now "
-           + std::to_string(scene_.verletEulerInterval)
-           + "): a smaller verletEulerInterval (10) in system/sphSchemes, or integrator symplectic or tvdRK3,"
-             " avoids it.";
+           + std::to_string(now) + "): a smaller verletEulerInterval (" + std::to_string(smaller)
+           + ") in system/sphSchemes, or integrator symplectic or tvdRK3, avoids it.";
 }
 
 void TimeLoop::checkState()
